@@ -1,0 +1,178 @@
+#include "engine/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "neighbors/cell_list.hpp"
+#include "parallel/migration.hpp"
+
+namespace tfsph {
+
+Engine::Engine(MPI_Comm comm, EngineSettings settings) : comm_(comm), settings_(settings), decomposition_(comm) {}
+
+Engine::SpeciesState& Engine::state(Species s) {
+  if (!species_[index(s)]) throw std::logic_error(std::string("species not set up: ") + species_name(s));
+  return *species_[index(s)];
+}
+const Engine::SpeciesState& Engine::state(Species s) const {
+  if (!species_[index(s)]) throw std::logic_error(std::string("species not set up: ") + species_name(s));
+  return *species_[index(s)];
+}
+
+void Engine::add_species(Species s, FieldRegistry registry, double support_radius) {
+  FieldId position = registry.find("position");
+  if (position < 0 || registry.spec(position).components != 3 || !registry.spec(position).has(kMigrated | kGhosted))
+    throw std::logic_error("a species needs a 3-component migrated, ghosted 'position' field");
+  species_[index(s)] = std::make_unique<SpeciesState>(s, std::move(registry));
+  SpeciesState& st = *species_[index(s)];
+  st.position = position;
+  st.ghost_fresh.assign(static_cast<size_t>(st.particles.fields().size()), 0);
+  set_support_radius(s, support_radius);
+}
+
+void Engine::set_support_radius(Species s, double support_radius) {
+  if (!(support_radius > 0)) throw Error(std::string("support radius of species '") + species_name(s) + "' must be positive");
+  state(s).support = support_radius;
+  state(s).needs_rebuild = true;
+}
+
+void Engine::distribute() {
+  rebalance();
+}
+
+void Engine::particles_changed(Species s, bool rebuild_now) {
+  state(s).needs_rebuild = true;
+  if (rebuild_now) rebuild(state(s));
+}
+
+void Engine::rebuild(SpeciesState& st) {
+  ScopedEvent event("NeighbourRebuild");
+  statistics_.particles_migrated += migrate(decomposition_, st.particles, st.position);
+  ++statistics_.migrations;
+  const double width = st.support * (1 + settings_.skin_fraction);
+  st.halo.build(decomposition_, st.particles, st.position, width);
+  std::fill(st.ghost_fresh.begin(), st.ghost_fresh.end(), 0);
+  st.ghost_fresh[static_cast<size_t>(st.position)] = 1;
+  {
+    ScopedEvent e("NeighbourSearch");
+    st.neighbors = build_neighbor_list(st.particles.field(st.position), st.particles.n_owned(), st.particles.ids(), width);
+  }
+  const double* x = st.particles.data(st.position);
+  st.reference_position.assign(x, x + 3 * st.particles.n_owned());
+  st.needs_rebuild = false;
+  ++statistics_.neighbor_builds;
+}
+
+void Engine::update_ghosts(Species s, std::span<const FieldId> fields) {
+  SpeciesState& st = state(s);
+  std::vector<FieldId> stale;
+  for (FieldId f : fields) {
+    if (!st.particles.fields().spec(f).has(kGhosted))
+      throw std::logic_error("field '" + st.particles.fields().spec(f).name + "' is read from neighbours but not ghosted");
+    if (!st.ghost_fresh[static_cast<size_t>(f)] && std::find(stale.begin(), stale.end(), f) == stale.end())
+      stale.push_back(f);
+  }
+  // Every rank holds the same freshness flags (they change only in collective calls), so
+  // every rank takes part in the same forward exchanges.
+  if (stale.empty()) return;
+  st.halo.forward(st.particles, stale);
+  for (FieldId f : stale) st.ghost_fresh[static_cast<size_t>(f)] = 1;
+}
+
+void Engine::mark_written(Species s, std::span<const FieldId> fields) {
+  SpeciesState& st = state(s);
+  for (FieldId f : fields) st.ghost_fresh[static_cast<size_t>(f)] = 0;
+}
+
+void Engine::positions_moved(Species s) {
+  SpeciesState& st = state(s);
+  st.ghost_fresh[static_cast<size_t>(st.position)] = 0;
+  // Largest displacement since the last rebuild; the lists stay valid while it is below
+  // half the skin (two particles approaching each other close at most the whole skin).
+  double local_max2 = 0;
+  const double* x = st.particles.data(st.position);
+  const bool same_particles = st.reference_position.size() == 3 * st.particles.n_owned();
+  if (same_particles) {
+    for (size_t i = 0; i < st.particles.n_owned(); ++i) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double d = x[3 * i + k] - st.reference_position[3 * i + k];
+        d2 += d * d;
+      }
+      local_max2 = std::max(local_max2, d2);
+    }
+  }
+  int local_flag = (!same_particles || st.needs_rebuild || !std::isfinite(local_max2)) ? 1 : 0;
+  int flag = 0;
+  MPI_Allreduce(&local_flag, &flag, 1, MPI_INT, MPI_MAX, comm_);
+  const double max_move = std::sqrt(max(local_max2));
+  const double half_skin = 0.5 * settings_.skin_fraction * st.support;
+  if (flag || max_move > half_skin) {
+    const std::uint64_t rebalances_before = statistics_.rebalances;
+    if (step_ >= last_rebalance_check_ + settings_.rebalance_check_interval) maybe_rebalance();
+    if (statistics_.rebalances == rebalances_before) rebuild(st);  // a rebalance rebuilt every species
+    return;
+  }
+  const FieldId fields[] = {st.position};
+  update_ghosts(s, fields);
+}
+
+void Engine::maybe_rebalance() {
+  last_rebalance_check_ = step_;
+  // Cost of a rank: particles plus neighbour pairs, the work of every gather loop.
+  double local = 0;
+  for (auto& sp : species_)
+    if (sp) local += static_cast<double>(sp->particles.n_owned() + sp->neighbors.total());
+  double total = 0, largest = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  MPI_Allreduce(&local, &largest, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  int size = decomposition_.size();
+  statistics_.imbalance = total > 0 ? largest / (total / size) : 1.0;
+  if (statistics_.imbalance > settings_.rebalance_threshold) rebalance();
+}
+
+void Engine::rebalance() {
+  ScopedEvent event("Rebalance");
+  // Positions and weights of all species' owned particles; the weight of a particle is
+  // 1 + its neighbour count when lists exist (integers, so the cuts are exact).
+  std::vector<double> positions;
+  std::vector<std::uint64_t> weights;
+  for (auto& sp : species_) {
+    if (!sp) continue;
+    sp->particles.drop_ghosts();
+    const double* x = sp->particles.data(sp->position);
+    const bool lists_valid = sp->neighbors.n_particles() == sp->particles.n_owned();
+    for (size_t i = 0; i < sp->particles.n_owned(); ++i) {
+      positions.insert(positions.end(), x + 3 * i, x + 3 * i + 3);
+      weights.push_back(1 + (lists_valid ? sp->neighbors.of(i).size() : 0));
+    }
+  }
+  decomposition_.build(positions, weights);
+  ++statistics_.rebalances;
+  for (auto& sp : species_)
+    if (sp) rebuild(*sp);
+}
+
+void Engine::sum(std::span<ExactAccumulator> accumulators) { allreduce_accumulators(comm_, accumulators); }
+
+double Engine::max(double local) {
+  double result = local;
+  MPI_Allreduce(&local, &result, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return result;
+}
+
+double Engine::min(double local) {
+  double result = local;
+  MPI_Allreduce(&local, &result, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  return result;
+}
+
+size_t Engine::bytes() const {
+  size_t b = 0;
+  for (auto& sp : species_)
+    if (sp) b += sp->particles.bytes() + sp->neighbors.bytes() + sp->reference_position.capacity() * sizeof(double);
+  return b;
+}
+
+}  // namespace tfsph

@@ -1,0 +1,57 @@
+#pragma once
+// What a physics step sees of the engine: particles, neighbour lists, ghost freshness and
+// global reductions. A step is a list of passes; each pass names the fields it reads from
+// neighbours and the fields it writes, and run_pass() brings exactly the read fields of the
+// ghosts up to date first, so no pass reads a stale ghost.
+#include <mpi.h>
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/exact_sum.hpp"
+#include "core/log.hpp"
+#include "neighbors/neighbor_list.hpp"
+#include "particles/particle_set.hpp"
+
+namespace tfsph {
+
+class StepContext {
+ public:
+  virtual ~StepContext() = default;
+  virtual ParticleSet& particles(Species s) = 0;
+  // Candidates within support radius + skin (3D distance), ascending global id, self excluded.
+  virtual const NeighborList& neighbors(Species s) = 0;
+  // Bring the ghost copies of these fields up to date (a no-op for fields already fresh).
+  virtual void update_ghosts(Species s, std::span<const FieldId> fields) = 0;
+  // The owned values of these fields changed: their ghosts are stale until updated.
+  virtual void mark_written(Species s, std::span<const FieldId> fields) = 0;
+  // Owned positions changed: the engine migrates particles and rebuilds neighbour lists when
+  // the skin is used up, else refreshes ghost positions. Particle indices may change.
+  virtual void positions_moved(Species s) = 0;
+  // Global reductions (collective). Sums are exact, hence independent of the rank count.
+  virtual void sum(std::span<ExactAccumulator> accumulators) = 0;
+  virtual double max(double local) = 0;
+  virtual double min(double local) = 0;
+  virtual MPI_Comm comm() const = 0;
+};
+
+struct Pass {
+  std::string name;            // also the PETSc log event name
+  Species species = Species::kFilm;
+  std::vector<FieldId> reads;  // fields read from neighbours (ghosts brought up to date first)
+  std::vector<FieldId> writes; // fields written on owned particles (ghosts marked stale after)
+  std::function<void(StepContext&)> run;
+};
+
+inline void run_pass(StepContext& context, const Pass& pass) {
+  context.update_ghosts(pass.species, pass.reads);
+  {
+    ScopedEvent event(pass.name.c_str());
+    pass.run(context);
+  }
+  context.mark_written(pass.species, pass.writes);
+}
+
+}  // namespace tfsph

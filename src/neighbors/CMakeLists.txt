@@ -1,0 +1,1 @@
+tfsph_library(neighbors SOURCES cell_list.cpp DEPENDS tfsph_core)

@@ -1,0 +1,3 @@
+tfsph_library(particles
+  SOURCES field_registry.cpp particle_set.cpp
+  DEPENDS tfsph_core)

@@ -1,0 +1,202 @@
+// The parallel engine: decomposition, ghosts, neighbour lists, migration. Each rank generates
+// the same global particle set (a pure function of the id), so every rank can check its own
+// particles against a brute-force answer computed from the whole set.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/random.hpp"
+#include "engine/engine.hpp"
+#include "parallel/migration.hpp"
+
+using namespace tfsph;
+
+namespace {
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int world_size() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+FieldRegistry test_registry() {
+  FieldRegistry r;
+  r.declare({"position", 3, kStateField, "m", "position"});
+  r.declare({"tag", 1, kStateField, "1", "a function of the id"});
+  r.declare({"scratch", 2, kGhosted, "1", "ghosted, not migrated"});
+  return r;
+}
+
+// Global particle set: film on a unit sphere, or bulk uniform in a box; position from the id.
+std::array<double, 3> position_of(Species s, std::uint64_t id) {
+  CounterRandom r(2024);
+  double u = r.uniform(id, 0, RandomStream::kTest, 0), v = r.uniform(id, 0, RandomStream::kTest, 1),
+         w = r.uniform(id, 0, RandomStream::kTest, 2);
+  if (s == Species::kFilm) {
+    double z = 2 * u - 1, phi = 2 * M_PI * v, rho = std::sqrt(1 - z * z);
+    return {rho * std::cos(phi), rho * std::sin(phi), z};
+  }
+  return {2 * u - 1, 1.2 * v - 0.6, 0.8 * w - 0.4};
+}
+
+double tag_of(std::uint64_t id) { return std::sin(0.001 * static_cast<double>(id)) + 1e-3 * static_cast<double>(id); }
+
+// Each rank starts with an arbitrary slab (round robin by id), unrelated to the decomposition.
+void fill_slab(Engine& engine, Species s, std::uint64_t n) {
+  ParticleSet& p = engine.particles(s);
+  const FieldId x = p.fields().require("position"), tag = p.fields().require("tag");
+  for (std::uint64_t id = static_cast<std::uint64_t>(world_rank()); id < n; id += static_cast<std::uint64_t>(world_size())) {
+    size_t i = p.add_owned(id);
+    auto pos = position_of(s, id);
+    std::copy(pos.begin(), pos.end(), p.data(x) + 3 * i);
+    p.data(tag)[i] = tag_of(id);
+  }
+}
+
+std::vector<std::uint64_t> brute_force_neighbors(Species s, std::uint64_t id, std::uint64_t n, double radius) {
+  auto xi = position_of(s, id);
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t j = 0; j < n; ++j) {
+    if (j == id) continue;
+    auto xj = position_of(s, j);
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) d2 += (xj[k] - xi[k]) * (xj[k] - xi[k]);
+    if (d2 < radius * radius) out.push_back(j);
+  }
+  return out;
+}
+
+void check_species(Species s, std::uint64_t n, double support) {
+  Engine engine(MPI_COMM_WORLD, EngineSettings{});
+  engine.add_species(s, test_registry(), support);
+  fill_slab(engine, s, n);
+  engine.distribute();
+  ParticleSet& p = engine.particles(s);
+  EXPECT_EQ(global_count(MPI_COMM_WORLD, p), n);
+  const FieldId x = p.fields().require("position"), tag = p.fields().require("tag"),
+                scratch = p.fields().require("scratch");
+  // Ownership follows the decomposition.
+  for (size_t i = 0; i < p.n_owned(); ++i) {
+    ASSERT_EQ(engine.decomposition().owner(p.data(x) + 3 * i), world_rank());
+  }
+  // Forward exchange: ghosts equal their owners.
+  for (size_t i = 0; i < p.n_owned(); ++i) {
+    p.data(scratch)[2 * i] = 3.0 * static_cast<double>(p.ids()[i]);
+    p.data(scratch)[2 * i + 1] = -tag_of(p.ids()[i]);
+  }
+  const FieldId fields[] = {tag, scratch};
+  engine.mark_written(s, fields);
+  engine.update_ghosts(s, fields);
+  if (world_size() > 1) EXPECT_GT(p.n_ghost(), 0u);
+  for (size_t g = p.n_owned(); g < p.n_total(); ++g) {
+    const std::uint64_t id = p.ids()[g];
+    auto pos = position_of(s, id);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(p.data(x)[3 * g + k], pos[static_cast<size_t>(k)]);
+    ASSERT_EQ(p.data(tag)[g], tag_of(id));
+    ASSERT_EQ(p.data(scratch)[2 * g], 3.0 * static_cast<double>(id));
+    ASSERT_EQ(p.data(scratch)[2 * g + 1], -tag_of(id));
+  }
+  // Neighbour lists: equal (as ordered id lists) to brute force over the whole set; hence the
+  // same at every rank count.
+  const NeighborList& list = engine.neighbors(s);
+  const double radius = engine.list_radius(s);
+  size_t checked = 0;
+  for (size_t i = 0; i < p.n_owned(); i += 7) {  // every 7th particle keeps brute force cheap
+    std::vector<std::uint64_t> got;
+    for (std::uint32_t j : list.of(i)) got.push_back(p.ids()[j]);
+    ASSERT_EQ(got, brute_force_neighbors(s, p.ids()[i], n, radius)) << "particle id " << p.ids()[i];
+    ++checked;
+  }
+  std::uint64_t total_checked = checked, all = 0;
+  MPI_Allreduce(&total_checked, &all, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_GE(all, n / 7);
+}
+
+}  // namespace
+
+TEST(Engine, FilmNeighborsMatchBruteForce) { check_species(Species::kFilm, 20000, 0.05); }
+TEST(Engine, BulkNeighborsMatchBruteForce) { check_species(Species::kBulk, 20000, 0.06); }
+
+// RCB balances the particle count: every rank within 1% of the mean (the cut bisection
+// resolves the weighted median to 2^-60 of the extent, so only ties can unbalance it).
+TEST(Engine, DecompositionBalances) {
+  Engine engine(MPI_COMM_WORLD, EngineSettings{});
+  engine.add_species(Species::kFilm, test_registry(), 0.05);
+  fill_slab(engine, Species::kFilm, 30000);
+  engine.distribute();
+  double n = static_cast<double>(engine.particles(Species::kFilm).n_owned());
+  double largest = engine.max(n), smallest = engine.min(n), mean = 30000.0 / world_size();
+  EXPECT_LE(largest, mean * 1.01 + 1);
+  EXPECT_GE(smallest, mean * 0.99 - 1);
+}
+
+// Migration conserves particles and carries every migrated field, even for moves across the
+// whole domain (many ghost widths); non-migrated scratch fields are not carried.
+TEST(Engine, MigrationConservesAndHandlesLongMoves) {
+  Engine engine(MPI_COMM_WORLD, EngineSettings{});
+  engine.add_species(Species::kBulk, test_registry(), 0.05);
+  const std::uint64_t n = 5000;
+  fill_slab(engine, Species::kBulk, n);
+  engine.distribute();
+  ParticleSet& p = engine.particles(Species::kBulk);
+  const FieldId x = p.fields().require("position"), tag = p.fields().require("tag");
+  // Mirror every particle through the origin: most change owner, moving up to the box size.
+  for (size_t i = 0; i < p.n_owned(); ++i)
+    for (int k = 0; k < 3; ++k) p.data(x)[3 * i + k] = -p.data(x)[3 * i + k];
+  engine.positions_moved(Species::kBulk);
+  EXPECT_EQ(global_count(MPI_COMM_WORLD, p), n);
+  std::vector<std::uint64_t> ids(p.ids().begin(), p.ids().begin() + static_cast<long>(p.n_owned()));
+  for (size_t i = 0; i < p.n_owned(); ++i) {
+    auto pos = position_of(Species::kBulk, p.ids()[i]);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(p.data(x)[3 * i + k], -pos[static_cast<size_t>(k)]);
+    ASSERT_EQ(p.data(tag)[i], tag_of(p.ids()[i]));
+    ASSERT_EQ(engine.decomposition().owner(p.data(x) + 3 * i), world_rank());
+  }
+  // Id set complete: gather all ids.
+  int count = static_cast<int>(ids.size());
+  std::vector<int> counts(static_cast<size_t>(world_size())), displs(static_cast<size_t>(world_size()));
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::partial_sum(counts.begin(), counts.end() - 1, displs.begin() + 1);
+  std::vector<std::uint64_t> all(n);
+  MPI_Allgatherv(ids.data(), count, MPI_UINT64_T, all.data(), counts.data(), displs.data(), MPI_UINT64_T, MPI_COMM_WORLD);
+  std::sort(all.begin(), all.end());
+  for (std::uint64_t id = 0; id < n; ++id) {
+    ASSERT_EQ(all[id], id);
+  }
+}
+
+// Between rebuilds, ghosts follow their owners through forward exchange of positions; lists
+// are rebuilt only once a particle has moved more than half the skin.
+TEST(Engine, VerletSkinRebuildsOnlyWhenNeeded) {
+  EngineSettings settings;
+  settings.skin_fraction = 0.2;
+  Engine engine(MPI_COMM_WORLD, settings);
+  const double support = 0.05;
+  engine.add_species(Species::kFilm, test_registry(), support);
+  fill_slab(engine, Species::kFilm, 8000);
+  engine.distribute();
+  const auto builds0 = engine.statistics().neighbor_builds;
+  ParticleSet& p = engine.particles(Species::kFilm);
+  const FieldId x = p.fields().require("position");
+  // Shift everything by 0.4 of the half skin: no rebuild, ghost positions follow.
+  const double shift = 0.4 * 0.5 * settings.skin_fraction * support;
+  for (size_t i = 0; i < p.n_owned(); ++i) p.data(x)[3 * i] += shift;
+  engine.positions_moved(Species::kFilm);
+  EXPECT_EQ(engine.statistics().neighbor_builds, builds0);
+  for (size_t g = p.n_owned(); g < p.n_total(); ++g)
+    ASSERT_EQ(p.data(x)[3 * g], position_of(Species::kFilm, p.ids()[g])[0] + shift);
+  // Twice more: now past half the skin, a rebuild follows.
+  for (int rep = 0; rep < 2; ++rep) {
+    for (size_t i = 0; i < p.n_owned(); ++i) p.data(x)[3 * i] += shift;
+    engine.positions_moved(Species::kFilm);
+  }
+  EXPECT_EQ(engine.statistics().neighbor_builds, builds0 + 1);
+}

@@ -1,0 +1,1 @@
+tfsph_mpi_test(test_kinematic SOURCES test_kinematic.cpp DEPENDS tfsph_scenes)
