@@ -302,9 +302,14 @@ int Simulation::run() {
       MPI_Bcast(&due, 1, MPI_INT, 0, comm_);  // rank 0's clock decides for everyone
       checkpoint = checkpoint || due;
     }
-    if (checkpoint) write_checkpoint_now("interval");
+    if (checkpoint) {
+      write_checkpoint_now("interval");
+      last_checkpoint_step_ = step_;
+    }
     PetscLogStagePop();
   }
+  // A run that ends (end time or max_steps) leaves a checkpoint to extend it from.
+  if (exit_code == kExitOk && last_checkpoint_step_ != step_) write_checkpoint_now("end of run");
   const double wall = wall_seconds() - run_start_wall_;
   const std::uint64_t steps = step_ - run_start_step_;
   std::uint64_t particles = 0;

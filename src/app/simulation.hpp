@@ -51,7 +51,7 @@ class Simulation {
   TimeDriver driver_;
 
   double time_ = 0, dt_ = 0;
-  std::uint64_t step_ = 0;
+  std::uint64_t step_ = 0, last_checkpoint_step_ = ~0ull;
   std::int64_t next_frame_ = 0;  // index of the next frame to write
   double last_checkpoint_wall_ = 0, next_checkpoint_time_ = 0;
   double run_start_wall_ = 0, frame_start_wall_ = 0;

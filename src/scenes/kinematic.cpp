@@ -130,9 +130,13 @@ void KinematicPhysics::create_particles(StepContext& context, int rank, int size
   }
 }
 
-void KinematicPhysics::initialize(StepContext& context, bool /*restart*/) {
+void KinematicPhysics::initialize(StepContext& context, bool restart) {
   for (Species s : {Species::kFilm, Species::kBulk}) {
     if (!uses_species(s)) continue;
+    if (restart) {  // velocity is checkpointed state: recomputing it would differ in the last bit
+      update_neighbour_weight(context, s);
+      continue;
+    }
     ParticleSet& particles = context.particles(s);
     const Ids& ids = ids_[static_cast<size_t>(s)];
     const Vec c = field_centre(p_, s), axis = unit(p_.angular_velocity);

@@ -1,0 +1,133 @@
+"""Restart and stop signals, end to end, on the kinematic scene:
+- a run restarted from a checkpoint ends bitwise equal to an uninterrupted run, on the same and on
+  a different rank count;
+- SIGUSR1 (to mpirun) or SIGTERM (to the ranks) writes a checkpoint and exits with code 3, and the
+  run restarted from `latest` ends bitwise equal too;
+- a restart that changes a physics key is refused unless -allow-physics-change is given;
+- a corrupted, truncated or foreign checkpoint is refused with a clear message.
+
+    /usr/bin/python3 tests/app/test_restart.py SCENARIO WORKDIR      (SCENARIO: ranks | signals | refusals)
+"""
+import glob
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(__file__))
+from run_tfsph import SOURCE_DIR, Checks, run, start  # noqa: E402
+
+scenario, work = sys.argv[1], sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+t = Checks()
+deck = os.path.join(SOURCE_DIR, "input", "kinematic.yaml")
+digest_tool = os.path.join(SOURCE_DIR, "tools", "state_digest.py")
+base = ["-set", "scene.film_particles=1500", "-set", "scene.bulk_particles=1500", "-set", "run.end_time=0.4",
+        "-set", "checkpoint.step_interval=13", "-set", "checkpoint.keep=10"]
+
+
+def digest(path):
+    out = subprocess.run(["/usr/bin/python3", digest_tool, path], capture_output=True, text=True)
+    return out.stdout.split()[0] if out.returncode == 0 and out.stdout else f"unreadable: {out.stderr}"
+
+
+def final_checkpoint(outdir):
+    files = sorted(glob.glob(os.path.join(outdir, "checkpoints", "checkpoint_*.h5")))
+    return files[-1] if files else None
+
+
+def reference(np, name):
+    outdir = os.path.join(work, name)
+    rc, out, err, _ = run(np, [deck] + base + ["-set", f"run.output_dir={outdir}"])
+    t.check(rc == 0, f"uninterrupted run at {np} ranks", out + err)
+    return outdir
+
+
+if scenario == "ranks":
+    ref = reference(1, "ref")
+    ref_final = final_checkpoint(ref)
+    ref_digest = digest(ref_final)
+    for first, second in [(1, 1), (2, 2), (2, 1), (1, 3)]:
+        outdir = os.path.join(work, f"restart_{first}_{second}")
+        rc, out, err, _ = run(first, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "run.max_steps=26"])
+        t.check(rc == 0, f"first leg at {first} ranks", out + err)
+        mid = os.path.join(outdir, "checkpoints", "checkpoint_000000026.h5")
+        t.check(os.path.exists(mid), f"checkpoint at step 26 written ({first} ranks)", out)
+        rc, out, err, _ = run(second, [deck] + base + ["-set", f"run.output_dir={outdir}", "-restart", "latest"])
+        t.check(rc == 0 and "restarted from" in out, f"restart {first}->{second} runs", out + err)
+        final = final_checkpoint(outdir)
+        t.check(os.path.basename(final) == os.path.basename(ref_final), f"restart {first}->{second} ends at the same step",
+                f"{final} vs {ref_final}")
+        got = digest(final)
+        t.check(got == ref_digest, f"restart {first}->{second}: state bitwise equal to the uninterrupted run",
+                f"{got} vs {ref_digest}")
+    # The same run at 2 and 3 ranks ends bitwise equal too.
+    for np in (2, 3):
+        other = reference(np, f"ref{np}")
+        t.check(digest(final_checkpoint(other)) == ref_digest, f"uninterrupted run at {np} ranks equals 1 rank")
+
+elif scenario == "signals":
+    base += ["-set", "run.end_time=3.0"]  # long enough to be signalled mid-run
+    ref_digest = digest(final_checkpoint(reference(2, "ref")))
+    for how in ("SIGUSR1 to mpirun", "SIGTERM to ranks"):
+        outdir = os.path.join(work, how.split()[0])
+        longer = [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "checkpoint.step_interval=0"]
+        p = start(2, longer)
+        time.sleep(0.5)
+        # Wait for the run to be in its loop (first frame written), then signal.
+        for _ in range(200):
+            if os.path.exists(os.path.join(outdir, "frames", "frame_000001.h5")):
+                break
+            time.sleep(0.05)
+        if how.startswith("SIGUSR1"):
+            p.send_signal(signal.SIGUSR1)
+        else:
+            ranks = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split()
+            for r in ranks:
+                os.kill(int(r), signal.SIGTERM)
+        out, err = p.communicate(timeout=120)
+        t.check(p.returncode == 3, f"{how}: exit code 3, got {p.returncode}", out + err)
+        t.check("writing a checkpoint and stopping" in out, f"{how}: says it stops", out)
+        t.check(os.path.exists(os.path.join(outdir, "checkpoints", "latest")), f"{how}: checkpoint written")
+        rc, out2, err2, _ = run(2, longer + ["-restart", "latest"])
+        t.check(rc == 0, f"{how}: restart from latest", out2 + err2)
+        t.check(digest(final_checkpoint(outdir)) == ref_digest, f"{how}: restarted run bitwise equal to uninterrupted")
+
+elif scenario == "refusals":
+    outdir = os.path.join(work, "run")
+    rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "run.max_steps=13"])
+    t.check(rc == 0, "first leg", out + err)
+    ck = os.path.join(outdir, "checkpoints", "checkpoint_000000013.h5")
+    rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "kinematic.swirl_period=3",
+                                               "-restart", ck])
+    t.check(rc == 1 and "kinematic.swirl_period (2 -> 3)" in err and "-allow-physics-change" in err,
+            "restart changing a physics key is refused, naming the key", err)
+    rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "kinematic.swirl_period=3",
+                                               "-restart", ck, "-allow-physics-change", "-set", "run.max_steps=2"])
+    t.check(rc == 0, "... and allowed with -allow-physics-change", err)
+    rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "output.precision=float64",
+                                               "-set", "run.end_time=0.5", "-restart", ck, "-set", "run.max_steps=2"])
+    t.check(rc == 0, "a changed output key and end time are accepted", err)
+    size = os.path.getsize(ck)
+    truncated = os.path.join(work, "truncated.h5")
+    with open(ck, "rb") as f, open(truncated, "wb") as g:
+        g.write(f.read(size // 2))
+    corrupted = os.path.join(work, "corrupted.h5")
+    data = bytearray(open(ck, "rb").read())
+    for k in range(size // 2, size // 2 + 64):
+        data[k] ^= 0x5A
+    open(corrupted, "wb").write(bytes(data))
+    foreign = os.path.join(work, "foreign.h5")
+    import h5py  # noqa: E402
+    with h5py.File(foreign, "w") as f:
+        f["x"] = [1.0, 2.0]
+    for path, words in [(truncated, "truncated"), (corrupted, "corrupt"), (foreign, "not a tfsph checkpoint"),
+                        (os.path.join(work, "absent.h5"), "absent.h5")]:
+        for np in (1, 2, 3):
+            rc, out, err, secs = run(np, [deck] + base + ["-set", f"run.output_dir={outdir}", "-restart", path], timeout=60)
+            t.check(rc == 1 and words in err and err.count("tfsph: error") == 1,
+                    f"{os.path.basename(path)} at {np} ranks refused with one message containing '{words}'", err)
+t.finish()
