@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/resource.h>
+
 #include "app/signals.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -308,15 +310,23 @@ int Simulation::run() {
     }
     PetscLogStagePop();
   }
+  const double wall = wall_seconds() - run_start_wall_;  // the time loop, outputs included
   // A run that ends (end time or max_steps) leaves a checkpoint to extend it from.
   if (exit_code == kExitOk && last_checkpoint_step_ != step_) write_checkpoint_now("end of run");
-  const double wall = wall_seconds() - run_start_wall_;
   const std::uint64_t steps = step_ - run_start_step_;
   std::uint64_t particles = 0;
   for (const ParticleSet* p : species_view()) particles += global_count(comm_, *p);
-  Log::info(format("done: %" PRIu64 " steps in %.3f s (%.3g core-us per particle-step on %d rank%s), t = %.9g s", steps, wall,
-                   steps && particles ? wall * 1e6 * size_ / (static_cast<double>(steps) * static_cast<double>(particles)) : 0.0, size_,
-                   size_ == 1 ? "" : "s", time_));
+  // Peak resident memory, summed over ranks (ru_maxrss is in KiB on Linux).
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
+  MPI_Allreduce(MPI_IN_PLACE, &peak_bytes, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  const double particle_steps = static_cast<double>(steps) * static_cast<double>(particles);
+  Log::info(format("done: %" PRIu64 " steps in %.3f s, %.4g us per particle-step (wall), %.4g core-us per particle-step, "
+                   "%d rank%s, peak memory %.0f MiB (%.0f bytes per particle), t = %.9g s",
+                   steps, wall, particle_steps > 0 ? wall * 1e6 / particle_steps : 0.0,
+                   particle_steps > 0 ? wall * 1e6 * size_ / particle_steps : 0.0, size_, size_ == 1 ? "" : "s",
+                   peak_bytes / 1048576.0, particles ? peak_bytes / static_cast<double>(particles) : 0.0, time_));
   Log::close_file();
   return exit_code;
 }

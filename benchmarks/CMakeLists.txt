@@ -1,0 +1,4 @@
+# Kernel benchmarks (Google Benchmark); built with the project, never run by the tests.
+# Run: mpirun -n 2 build/benchmarks/bench_engine   (ghost exchange and migration need 2+ ranks)
+add_executable(bench_engine bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE tfsph_engine benchmark::benchmark)
