@@ -1,0 +1,4 @@
+# Local frames, plane fits, analytic test surfaces, OBJ meshes and surface sampling.
+tfsph_library(geometry
+  SOURCES plane_fit.cpp analytic_surfaces.cpp triangle_mesh.cpp mesh_sampling.cpp
+  DEPENDS tfsph_core tfsph_kernels Eigen3::Eigen)
