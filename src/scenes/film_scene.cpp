@@ -1,11 +1,250 @@
 #include "scenes/film_scene.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
+#include "core/random.hpp"
+#include "film/film_solver.hpp"
+#include "film/height.hpp"
+#include "geometry/analytic_surfaces.hpp"
+#include "geometry/mesh_sampling.hpp"
+#include "geometry/triangle_mesh.hpp"
+#include "io/interference_colour.hpp"
 
 namespace tfsph {
 
-std::unique_ptr<Physics> make_film_scene(const Deck& deck) {
-  throw Error(deck.origin("scene.type") + ": scene type '" + deck.string("scene.type") + "' is not available in this build");
+namespace {
+
+void add_particle(FilmSceneParticles& s, const std::array<double, 3>& x, const std::array<double, 3>& n, double volume,
+                  const std::array<double, 3>& u = {0, 0, 0}) {
+  s.position.insert(s.position.end(), x.begin(), x.end());
+  s.normal.insert(s.normal.end(), n.begin(), n.end());
+  s.velocity.insert(s.velocity.end(), u.begin(), u.end());
+  s.half_volume.push_back(volume);
 }
+
+// A square lattice of spacing dx over [-L/2, L/2]² (flat) or inside radius R − dx/2 (disk),
+// jittered by the counter-based generator keyed by the lattice index.
+void lattice(const Deck& deck, FilmSceneParticles& s, bool disk) {
+  const auto c = deck.vector3("scene.center");
+  const double h0 = deck.real("film.rest_half_thickness");
+  const double radius = deck.real("scene.radius"), size = deck.real("scene.size");
+  const double area = disk ? M_PI * radius * radius : size * size;
+  double dx = deck.real("scene.spacing");
+  const auto n_requested = deck.integer("scene.film_particles");
+  if (dx == 0) {
+    if (n_requested <= 0) throw Error(deck.origin("scene.film_particles") + ": give scene.spacing or scene.film_particles > 0");
+    dx = std::sqrt(area / static_cast<double>(n_requested));
+  }
+  const double extent = disk ? radius : 0.5 * size;
+  const long long half = static_cast<long long>(std::floor(extent / dx));
+  if (half < 2 || half > 20000) throw Error(deck.origin("scene.spacing") + ": spacing gives an unusable lattice");
+  const double jitter = deck.real("scene.jitter");
+  const double bump = deck.real("scene.bump_amplitude"), width = deck.real("scene.bump_width");
+  const double rate = deck.real("scene.centripetal_rate"), inner = deck.real("scene.centripetal_radius") * radius;
+  CounterRandom random(static_cast<std::uint64_t>(deck.integer("run.seed")));
+  for (long long j = -half; j <= half; ++j)
+    for (long long i = -half; i <= half; ++i) {
+      const std::uint64_t key = static_cast<std::uint64_t>((j + half) * (2 * half + 1) + (i + half));
+      double px = static_cast<double>(i) * dx, py = static_cast<double>(j) * dx;
+      if (jitter > 0) {
+        px += jitter * dx * (2 * random.uniform(key, 0, RandomStream::kInitialJitter, 0) - 1);
+        py += jitter * dx * (2 * random.uniform(key, 0, RandomStream::kInitialJitter, 1) - 1);
+      }
+      const double r = std::hypot(px, py);
+      if (disk && r > radius - 0.5 * dx) continue;
+      if (!disk && (std::fabs(px) > 0.5 * size || std::fabs(py) > 0.5 * size)) continue;
+      // A Gaussian bump of the thickness: more volume on the same area.
+      const double volume = h0 * dx * dx * (1 + bump * std::exp(-(r * r) / (width * width)));
+      std::array<double, 3> u{0, 0, 0};
+      if (rate != 0 && r < inner) u = {-rate * px, -rate * py, 0};
+      add_particle(s, {c[0] + px, c[1] + py, c[2]}, {0, 0, 1}, volume, u);
+    }
+  s.spacing = dx;
+  s.closed = false;
+  s.centre = c;
+}
+
+}  // namespace
+
+FilmSceneParticles make_film_scene_particles(const Deck& deck) {
+  FilmSceneParticles s;
+  const std::string type = deck.string("scene.type");
+  const double h0 = deck.real("film.rest_half_thickness");
+  s.centre = deck.vector3("scene.center");
+  if (type == "bubble") {
+    const auto n = deck.integer("scene.film_particles");
+    if (n < 20) throw Error(deck.origin("scene.film_particles") + ": a bubble needs at least 20 particles");
+    const double radius = deck.real("scene.radius");
+    SurfacePoints points = sample_sphere_even(static_cast<size_t>(n), radius, s.centre.data());
+    const double volume = h0 * points.area / static_cast<double>(n);
+    for (size_t i = 0; i < points.size(); ++i)
+      add_particle(s, {points.position[3 * i], points.position[3 * i + 1], points.position[3 * i + 2]},
+                   {points.normal[3 * i], points.normal[3 * i + 1], points.normal[3 * i + 2]}, volume);
+    s.spacing = std::sqrt(points.area / static_cast<double>(n));
+    s.closed = true;
+  } else if (type == "mesh_bubble") {
+    const std::string path = deck.path_relative_to_deck("scene.mesh_file");
+    TriangleMesh mesh = read_obj(path);
+    const double spacing = deck.real("scene.spacing");
+    if (!(spacing > 0)) throw Error(deck.origin("scene.spacing") + ": mesh_bubble needs scene.spacing > 0");
+    MeshSample sample = sample_mesh(mesh, spacing, static_cast<std::uint64_t>(deck.integer("run.seed")));
+    const double volume = h0 * sample.area / static_cast<double>(sample.size());
+    std::array<double, 3> centre{0, 0, 0};
+    for (size_t i = 0; i < sample.size(); ++i) {
+      add_particle(s, {sample.position[3 * i], sample.position[3 * i + 1], sample.position[3 * i + 2]},
+                   {sample.normal[3 * i], sample.normal[3 * i + 1], sample.normal[3 * i + 2]}, volume);
+      for (int k = 0; k < 3; ++k) centre[k] += sample.position[3 * i + k] / static_cast<double>(sample.size());
+    }
+    s.spacing = std::sqrt(sample.area / static_cast<double>(sample.size()));
+    s.closed = true;
+    s.centre = centre;
+  } else if (type == "flat_film") {
+    lattice(deck, s, false);
+  } else if (type == "disk_film") {
+    lattice(deck, s, true);
+  } else {
+    throw Error(deck.origin("scene.type") + ": unknown film scene '" + type + "'");
+  }
+  return s;
+}
+
+namespace {
+
+class FilmScenePhysics final : public Physics {
+ public:
+  explicit FilmScenePhysics(const Deck& deck)
+      : solver_(deck), scene_(make_film_scene_particles(deck)), colour_(colour_settings(deck)) {}
+
+  bool uses_species(Species s) const override { return s == Species::kFilm; }
+  void declare_fields(Species, FieldRegistry& registry) override { solver_.declare_fields(registry); }
+  double support_radius(Species) const override { return solver_.params().kernel_radius * scene_.spacing; }
+
+  void create_particles(StepContext& context, int rank, int size) override {
+    ParticleSet& p = context.particles(Species::kFilm);
+    const FilmFields& f = solver_.fields();
+    const bool bubble = scene_.closed && solver_.params().closed_bubble;
+    for (size_t id = static_cast<size_t>(rank); id < scene_.size(); id += static_cast<size_t>(size)) {
+      const size_t i = p.add_owned(id);
+      for (int k = 0; k < 3; ++k) {
+        p.data(f.position)[3 * i + k] = scene_.position[3 * id + k];
+        p.data(f.normal)[3 * i + k] = scene_.normal[3 * id + k];
+        p.data(f.velocity)[3 * i + k] = scene_.velocity[3 * id + k];
+      }
+      p.data(f.half_volume)[i] = scene_.half_volume[id];
+      p.data(f.bubble)[i] = bubble ? 0.0 : -1.0;
+      p.data(f.boundary)[i] = 0.0;
+    }
+  }
+
+  void initialize(StepContext& context, bool restart) override {
+    if (restart) {
+      solver_.restore(scene_.spacing, restored_bubbles_);
+      recompute_height(context);
+      return;
+    }
+    FilmSetupOptions options;
+    options.spacing = scene_.spacing;
+    if (scene_.closed && solver_.params().closed_bubble) options.bubbles.push_back(BubbleInfo{scene_.centre});
+    solver_.setup(context, options);
+  }
+
+  double stable_dt(StepContext& context) override { return solver_.stable_dt(context); }
+  void advance(StepContext& context, double time, double dt, std::uint64_t step) override {
+    solver_.advance(context, dt, time, step);
+  }
+
+  void prepare_output(StepContext& context) override {
+    solver_.fill_output_fields(context);
+    ParticleSet& p = context.particles(Species::kFilm);
+    const FilmFields& f = solver_.fields();
+    colour_.lookup(std::span<const double>(p.data(f.thickness_nm), p.n_owned()),
+                   std::span<double>(p.data(f.colour), 3 * p.n_owned()));
+  }
+
+  std::vector<std::string> diagnostic_columns() const override {
+    std::vector<std::string> c = {"film_volume_m3", "kinetic_energy_J", "momentum_x_kg_m_per_s", "momentum_y_kg_m_per_s",
+                                  "momentum_z_kg_m_per_s", "film_area_m2", "surfactant_m2", "min_h_m", "mean_h_m",
+                                  "max_h_m", "max_speed_m_per_s"};
+    if (scene_.closed && solver_.params().closed_bubble) {
+      c.push_back("bubble0_volume_m3");
+      c.push_back("bubble0_gas_pressure_Pa");
+      c.push_back("bubble0_equivalent_radius_m");
+    }
+    return c;
+  }
+
+  std::vector<double> diagnostics(StepContext& context) override {
+    FilmDiagnostics d = solver_.diagnostics(context);
+    std::vector<double> row = {d.film_volume, d.kinetic_energy, d.momentum[0], d.momentum[1], d.momentum[2], d.area,
+                               d.surfactant, d.min_h, d.mean_h, d.max_h, d.max_speed};
+    if (scene_.closed && solver_.params().closed_bubble) {
+      const BubbleGas b = d.bubbles.empty() ? BubbleGas{} : d.bubbles[0];
+      row.push_back(b.volume);
+      row.push_back(b.pressure);
+      row.push_back(b.equivalent_radius());
+    }
+    return row;
+  }
+
+  PhysicsState save_state() const override {
+    PhysicsState state;
+    std::vector<double> constants, ambient;
+    for (const BubbleGas& b : solver_.bubbles()) {
+      constants.push_back(b.gas_constant);
+      ambient.push_back(b.ambient_pressure);
+    }
+    state.arrays["bubble_gas_constants"] = constants;
+    state.arrays["bubble_ambient_pressures"] = ambient;
+    return state;
+  }
+
+  void load_state(const PhysicsState& state) override {
+    restored_bubbles_.clear();
+    auto constants = state.arrays.find("bubble_gas_constants");
+    auto ambient = state.arrays.find("bubble_ambient_pressures");
+    if (constants == state.arrays.end() || ambient == state.arrays.end() || constants->second.size() != ambient->second.size())
+      throw Error("checkpoint lacks the film's bubble gas state (bubble_gas_constants, bubble_ambient_pressures)");
+    for (size_t b = 0; b < constants->second.size(); ++b) {
+      BubbleGas gas;
+      gas.gas_constant = constants->second[b];
+      gas.ambient_pressure = ambient->second[b];
+      restored_bubbles_.push_back(gas);
+    }
+  }
+
+ private:
+  // After a restart: the numerical height h (eq. 11) that the previous step ended with; it is
+  // a function of the checkpointed x, n and V, so the recomputed h is bitwise the same.
+  void recompute_height(StepContext& context) {
+    const FilmFields& f = solver_.fields();
+    Pass pass{"FilmHeight", Species::kFilm, {f.position, f.normal, f.half_volume}, {f.h}, [this, &f](StepContext& c) {
+                ParticleSet& p = c.particles(Species::kFilm);
+                compute_numerical_height(p.n_owned(), p.data(f.position), p.data(f.normal), p.data(f.half_volume),
+                                         c.neighbors(Species::kFilm), solver_.neighbor_rule(), p.data(f.h));
+              }};
+    run_pass(context, pass);
+  }
+
+  static ColourSettings colour_settings(const Deck& deck) {
+    ColourSettings s;
+    s.exposure = deck.real("output.colour.exposure");
+    s.clip = parse_clip_mode(deck.string("output.colour.clipping"));
+    s.n_film = deck.real("output.colour.n_film");
+    s.n_out = deck.real("output.colour.n_out");
+    s.incidence_deg = deck.real("output.colour.incidence_angle");
+    validate_colour_settings(s);
+    return s;
+  }
+
+  FilmSolver solver_;
+  FilmSceneParticles scene_;
+  ColourTable colour_;
+  std::vector<BubbleGas> restored_bubbles_;
+};
+
+}  // namespace
+
+std::unique_ptr<Physics> make_film_scene(const Deck& deck) { return std::make_unique<FilmScenePhysics>(deck); }
 
 }  // namespace tfsph

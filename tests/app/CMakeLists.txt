@@ -11,3 +11,7 @@ foreach(scenario ranks signals refusals)
   set_tests_properties(app_restart_${scenario} PROPERTIES TIMEOUT 600 PROCESSORS 2
     ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
 endforeach()
+add_test(NAME app_restart_ranks_bubble
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py ranks ${CMAKE_CURRENT_BINARY_DIR}/restart_bubble oscillating_bubble)
+set_tests_properties(app_restart_ranks_bubble PROPERTIES TIMEOUT 600 PROCESSORS 2
+  ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")

@@ -6,7 +6,8 @@
 - a restart that changes a physics key is refused unless -allow-physics-change is given;
 - a corrupted, truncated or foreign checkpoint is refused with a clear message.
 
-    /usr/bin/python3 tests/app/test_restart.py SCENARIO WORKDIR      (SCENARIO: ranks | signals | refusals)
+    /usr/bin/python3 tests/app/test_restart.py SCENARIO WORKDIR [DECK]
+SCENARIO: ranks | signals | refusals; DECK: kinematic (default) or oscillating_bubble.
 """
 import glob
 import os
@@ -23,10 +24,14 @@ scenario, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 t = Checks()
-deck = os.path.join(SOURCE_DIR, "input", "kinematic.yaml")
+deck_name = sys.argv[3] if len(sys.argv) > 3 else "kinematic"
+deck = os.path.join(SOURCE_DIR, "input", deck_name + ".yaml")
 digest_tool = os.path.join(SOURCE_DIR, "tools", "state_digest.py")
-base = ["-set", "scene.film_particles=1500", "-set", "scene.bulk_particles=1500", "-set", "run.end_time=0.4",
-        "-set", "checkpoint.step_interval=13", "-set", "checkpoint.keep=10"]
+if deck_name == "kinematic":
+    base = ["-set", "scene.film_particles=1500", "-set", "scene.bulk_particles=1500", "-set", "run.end_time=0.4"]
+else:  # the oscillating bubble, small: 60 steps with impulses, vortices and the gas pressure
+    base = ["-set", "scene.film_particles=2000", "-set", "run.end_time=0.4", "-set", "run.frame_interval=0.1"]
+base += ["-set", "checkpoint.step_interval=13", "-set", "checkpoint.keep=10"]
 
 
 def digest(path):
