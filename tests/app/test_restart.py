@@ -75,7 +75,7 @@ if scenario == "ranks":
         t.check(digest(final_checkpoint(other)) == ref_digest, f"uninterrupted run at {np} ranks equals 1 rank")
 
 elif scenario == "signals":
-    base += ["-set", "run.end_time=3.0"]  # long enough to be signalled mid-run
+    base += ["-set", "run.end_time=1.5"]  # long enough to be signalled mid-run
     ref_digest = digest(final_checkpoint(reference(2, "ref")))
     for how in ("SIGUSR1 to mpirun", "SIGTERM to ranks"):
         outdir = os.path.join(work, how.split()[0])
@@ -100,6 +100,25 @@ elif scenario == "signals":
         rc, out2, err2, _ = run(2, longer + ["-restart", "latest"])
         t.check(rc == 0, f"{how}: restart from latest", out2 + err2)
         t.check(digest(final_checkpoint(outdir)) == ref_digest, f"{how}: restarted run bitwise equal to uninterrupted")
+
+    # SIGKILL at an arbitrary moment, checkpointing every step: whatever was being written,
+    # `latest` names a complete checkpoint, and the run continues from it to the same end state.
+    outdir = os.path.join(work, "killed")
+    longer = [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "checkpoint.step_interval=1",
+                              "-set", "checkpoint.keep=2"]
+    p = start(2, longer)
+    for _ in range(400):
+        if len(glob.glob(os.path.join(outdir, "checkpoints", "checkpoint_*.h5"))) >= 2:
+            break
+        time.sleep(0.02)
+    time.sleep(0.37)
+    ranks = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split()
+    for r in ranks:
+        os.kill(int(r), signal.SIGKILL)
+    p.communicate(timeout=60)
+    rc, out, err, _ = run(3, longer + ["-restart", "latest", "-set", "checkpoint.step_interval=0"])
+    t.check(rc == 0 and "restarted from" in out, "after SIGKILL, restart from latest works", out + err)
+    t.check(digest(final_checkpoint(outdir)) == ref_digest, "after SIGKILL: restarted run bitwise equal to uninterrupted")
 
 elif scenario == "refusals":
     outdir = os.path.join(work, "run")
