@@ -173,7 +173,7 @@ void Simulation::write_checkpoint_now(const char* reason) {
   PhysicsState state = physics_->save_state();
   meta.extra_scalars = state.scalars;
   meta.extra_arrays = state.arrays;
-  if (auto it = state.arrays.find("bubble_gas_constants"); it != state.arrays.end()) meta.bubble_gas_constants = it->second;
+  if (auto it = state.arrays.find("film.bubble_gas_constant"); it != state.arrays.end()) meta.bubble_gas_constants = it->second;
   meta.deck_yaml = deck_.resolved_yaml();
   meta.physics_hash = deck_.physics_hash();
   write_checkpoint(comm_, checkpoint_dir_, species_view(), meta, static_cast<int>(deck_.integer("checkpoint.keep")));

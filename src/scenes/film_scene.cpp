@@ -5,7 +5,6 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "film/film_solver.hpp"
-#include "film/height.hpp"
 #include "geometry/analytic_surfaces.hpp"
 #include "geometry/mesh_sampling.hpp"
 #include "geometry/triangle_mesh.hpp"
@@ -139,8 +138,7 @@ class FilmScenePhysics final : public Physics {
 
   void initialize(StepContext& context, bool restart) override {
     if (restart) {
-      solver_.restore(scene_.spacing, restored_bubbles_);
-      recompute_height(context);
+      solver_.load_state(context, restored_state_);
       return;
     }
     FilmSetupOptions options;
@@ -162,70 +160,20 @@ class FilmScenePhysics final : public Physics {
                    std::span<double>(p.data(f.colour), 3 * p.n_owned()));
   }
 
-  std::vector<std::string> diagnostic_columns() const override {
-    std::vector<std::string> c = {"film_volume_m3", "kinetic_energy_J", "momentum_x_kg_m_per_s", "momentum_y_kg_m_per_s",
-                                  "momentum_z_kg_m_per_s", "film_area_m2", "surfactant_m2", "min_h_m", "mean_h_m",
-                                  "max_h_m", "max_speed_m_per_s"};
-    if (scene_.closed && solver_.params().closed_bubble) {
-      c.push_back("bubble0_volume_m3");
-      c.push_back("bubble0_gas_pressure_Pa");
-      c.push_back("bubble0_equivalent_radius_m");
-    }
-    return c;
-  }
-
+  std::vector<std::string> diagnostic_columns() const override { return solver_.diagnostic_columns(); }
   std::vector<double> diagnostics(StepContext& context) override {
-    FilmDiagnostics d = solver_.diagnostics(context);
-    std::vector<double> row = {d.film_volume, d.kinetic_energy, d.momentum[0], d.momentum[1], d.momentum[2], d.area,
-                               d.surfactant, d.min_h, d.mean_h, d.max_h, d.max_speed};
-    if (scene_.closed && solver_.params().closed_bubble) {
-      const BubbleGas b = d.bubbles.empty() ? BubbleGas{} : d.bubbles[0];
-      row.push_back(b.volume);
-      row.push_back(b.pressure);
-      row.push_back(b.equivalent_radius());
-    }
-    return row;
+    return solver_.diagnostic_row(solver_.diagnostics(context));
   }
 
   PhysicsState save_state() const override {
     PhysicsState state;
-    std::vector<double> constants, ambient;
-    for (const BubbleGas& b : solver_.bubbles()) {
-      constants.push_back(b.gas_constant);
-      ambient.push_back(b.ambient_pressure);
-    }
-    state.arrays["bubble_gas_constants"] = constants;
-    state.arrays["bubble_ambient_pressures"] = ambient;
+    solver_.save_state(state);
     return state;
   }
-
-  void load_state(const PhysicsState& state) override {
-    restored_bubbles_.clear();
-    auto constants = state.arrays.find("bubble_gas_constants");
-    auto ambient = state.arrays.find("bubble_ambient_pressures");
-    if (constants == state.arrays.end() || ambient == state.arrays.end() || constants->second.size() != ambient->second.size())
-      throw Error("checkpoint lacks the film's bubble gas state (bubble_gas_constants, bubble_ambient_pressures)");
-    for (size_t b = 0; b < constants->second.size(); ++b) {
-      BubbleGas gas;
-      gas.gas_constant = constants->second[b];
-      gas.ambient_pressure = ambient->second[b];
-      restored_bubbles_.push_back(gas);
-    }
-  }
+  // Called before the particles are distributed; the solver takes it in initialize().
+  void load_state(const PhysicsState& state) override { restored_state_ = state; }
 
  private:
-  // After a restart: the numerical height h (eq. 11) that the previous step ended with; it is
-  // a function of the checkpointed x, n and V, so the recomputed h is bitwise the same.
-  void recompute_height(StepContext& context) {
-    const FilmFields& f = solver_.fields();
-    Pass pass{"FilmHeight", Species::kFilm, {f.position, f.normal, f.half_volume}, {f.h}, [this, &f](StepContext& c) {
-                ParticleSet& p = c.particles(Species::kFilm);
-                compute_numerical_height(p.n_owned(), p.data(f.position), p.data(f.normal), p.data(f.half_volume),
-                                         c.neighbors(Species::kFilm), solver_.neighbor_rule(), p.data(f.h));
-              }};
-    run_pass(context, pass);
-  }
-
   static ColourSettings colour_settings(const Deck& deck) {
     ColourSettings s;
     s.exposure = deck.real("output.colour.exposure");
@@ -240,7 +188,7 @@ class FilmScenePhysics final : public Physics {
   FilmSolver solver_;
   FilmSceneParticles scene_;
   ColourTable colour_;
-  std::vector<BubbleGas> restored_bubbles_;
+  PhysicsState restored_state_;
 };
 
 }  // namespace

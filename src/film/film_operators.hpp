@@ -1,0 +1,95 @@
+#pragma once
+// Codimension-1 SPH operators of eq. (13) (paper §6.2). Each operator evaluates owned particles
+// only, gathering from film neighbours (owned or ghost) in neighbour-list order, so results do
+// not depend on the rank count. A_j = V_j/h_j is the area a particle stands for.
+//
+// Kernel gradient, eq. (14): ∇_s W_ij = g_i⁻¹ (dW/dr~) r~_ij/|r~_ij| with the 2D Spiky kernel and
+// g_i = I (the authors' metric is ≈ I, reference-code.md §1.4; F1's curvature validation reports
+// the effect of g). r_ij = x_i − x_j and r~_ij = r_ij − (r_ij·n_i) n_i.
+#include <cstddef>
+
+#include "film/film_neighbors.hpp"
+#include "geometry/local_frame.hpp"
+#include "geometry/vec3.hpp"
+#include "kernels/kernels2d.hpp"
+#include "neighbors/neighbor_list.hpp"
+
+namespace tfsph {
+
+// Floor of |r~| in the 1/|r~| of Laplacian weights, as a fraction of H (the same as F1's
+// curvature): two particles stacked along the normal would otherwise get an unbounded weight,
+// since the Spiky slope stays finite at r~ = 0. The time-step rule bounds the resulting stiffness
+// (film_stable_dt uses the actual Σ_j A_j L_ij), so the floor never destabilises a step.
+inline constexpr double kLaplacianFloor = 1e-3;
+
+// Geometry of a film pair (i, j) seen from i.
+struct FilmPair {
+  double r[3];    // r_ij = x_i − x_j
+  double rt[3];   // r~_ij, the part of r_ij tangential to n_i
+  double rt_len;  // |r~_ij|
+};
+
+// True (and the pair geometry filled in) when j is a film neighbour of i.
+inline bool film_pair(const FilmNeighborRule& rule, const double* xi, const double* ni, const double* xj,
+                      const double* nj, FilmPair& pair) {
+  if (!is_film_neighbor(rule, xi, ni, xj, nj)) return false;
+  vec3::sub(xi, xj, pair.r);
+  tangential_part(pair.r, ni, pair.rt);
+  pair.rt_len = vec3::norm(pair.rt);
+  return true;
+}
+
+// ∇_s W_ij, eq. (14) with g = I. Zero when r~ = 0 exactly (no direction).
+inline void spiky_gradient(const FilmPair& pair, double H, double grad[3]) {
+  if (!(pair.rt_len > 0.0)) {
+    grad[0] = grad[1] = grad[2] = 0.0;
+    return;
+  }
+  const double s = kernels::spiky2d_derivative(pair.rt_len, H) / pair.rt_len;
+  grad[0] = s * pair.rt[0];
+  grad[1] = s * pair.rt[1];
+  grad[2] = s * pair.rt[2];
+}
+
+// Laplacian weight 2|∇_s W_ij|/|r~_ij| of eq. (13) (Brookshaw's form; exact for quadratics in the
+// continuum: ∫ r² cos²θ · 2|W'|/r dA = 2 for a 2D-normalised W).
+inline double laplacian_weight(double rt_len, double H) {
+  return -2.0 * kernels::spiky2d_derivative(rt_len, H) / (rt_len > kLaplacianFloor * H ? rt_len : kLaplacianFloor * H);
+}
+
+// Symmetric gradient of eq. (13): (∇_s f)_i = h_i Σ_j V_j (f_i/h_i² + f_j/h_j²) ∇_s W_ij.
+// out: 3 per owned particle, tangential to n_i.
+void symmetric_gradient(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                        const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
+                        double* out);
+
+// Difference gradient of eq. (13): (∇_s f)_i = Σ_j A_j (f_j − f_i) ∇_s W_ij.
+void difference_gradient(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                         const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
+                         double* out);
+
+// ũ_ij of eqs. (15)–(17): j's velocity carried to i's frame by passing its coordinates in the
+// two-frame construction (great-circle transport), minus u_i. The frames are
+// ẽ1 = unit tangential part of r_ij at each particle (reference-code.md §1.6; eq. 15 as printed
+// uses r_ij itself, which is not tangential, and has the typo ñ_i = n_j for n_i),
+// ẽ2 = n × ẽ1. The result lies in i's tangent plane. Zero when r_ij is (numerically) normal to
+// either plane, where ẽ1 is undefined.
+void nominal_velocity_difference(const double* xi, const double* ni, const double* ui, const double* xj,
+                                 const double* nj, const double* uj, double out[3]);
+
+// Surface divergence of eq. (13): (∇_s·u_s)_i = Σ_j A_j ũ_ij·∇_s W_ij.
+void surface_divergence(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                        const double* h, const double* velocity, const NeighborList& neighbors,
+                        const FilmNeighborRule& rule, double* divergence);
+
+// Surface Laplacian of eq. (13): (∇²_s f)_i = Σ_j A_j (f_j − f_i) 2|∇_s W_ij|/|r~_ij|.
+void surface_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                       const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
+                       double* laplacian);
+
+// max_i Σ_j A_j 2|∇_s W_ij|/|r~_ij| over owned particles: bounds the spectrum of the discrete
+// Laplacian (Gershgorin: |λ| <= 2 × this), for the explicit time-step limits. 0 when empty.
+double laplacian_stiffness(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                           const double* h, const NeighborList& neighbors, const FilmNeighborRule& rule);
+
+}  // namespace tfsph

@@ -1,0 +1,136 @@
+#pragma once
+// The film solver: Algorithm 3 of the paper as a visible list of passes (engine/step_context.hpp).
+//
+// Life cycle (PETSc-like):
+//   FilmSolver solver(deck);                 // or FilmSolver(FilmParams)
+//   solver.declare_fields(registry);         // before the film ParticleSet is made
+//   ... the scene fills position, velocity, half_volume, (mass), (normal), bubble, boundary ...
+//   solver.setup(context, options);          // fresh start: frames, h, ĥ, gas constants, vortices
+//   or solver.load_state(context, saved);    // restart: particles come from the checkpoint
+//   loop: dt = min(solver.stable_dt(context), frame remainder); solver.advance(context, dt, t, step);
+//
+// One step (decisions: Algorithm 1 → ĥ, Γ updates → forces → velocity → position → frames → h):
+//   FilmPreliminaries  reads x u n V h        writes γ, ∇_s·u_s, κ_h, 2κ_c, p     (Alg. 1)
+//   FilmAdvectedHeight (local + global sum)   writes ĥ                            (Alg. 3 l. 3)
+//   FilmDiffusion      reads x n V h Γ ζ      writes Γ, ζ                         (Alg. 3 l. 4)
+//   FilmBubbleGas      (local + global sums)  per-bubble V_b, p_b                 (§7.2)
+//   FilmForces         reads x n u V h p γ ζ  writes a                            (Alg. 2)
+//   FilmIntegrate      (local, speed check)   writes u, x                         (Alg. 3 l. 6–7)
+//   FilmFrames         reads x n              writes n                            (Alg. 3 l. 8)
+//   FilmHeight         reads x n V            writes h                            (Alg. 3 l. 9)
+// Fixed rim particles (boundary = 1) take part in every sum but never move. There is no
+// clone-stamp compensation (§7.4): a rim should be a band of fixed particles at least 2H wide,
+// so the fluid next to it, and the rim particles it reads, have full neighbourhoods.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/physics.hpp"
+#include "engine/step_context.hpp"
+#include "film/bubble_gas.hpp"
+#include "film/film_fields.hpp"
+#include "film/film_neighbors.hpp"
+#include "film/film_params.hpp"
+#include "film/time_step.hpp"
+
+namespace tfsph {
+
+class Deck;
+
+// A closed bubble named by the scene: particles with bubble index b belong to bubbles[b].
+struct BubbleInfo {
+  std::array<double, 3> centre{0.0, 0.0, 0.0};  // a point inside, to orient the normals outward
+};
+
+struct FilmSetupOptions {
+  double spacing = 0.0;                 // initial particle spacing Δx [m]; H = kernel_radius × Δx
+  std::vector<BubbleInfo> bubbles;      // optional; missing centres are the particles' centroid
+  std::array<double, 3> open_side{0.0, 0.0, 1.0};  // normal side of open films without normals
+};
+
+// Whole-film diagnostics, exact global reductions (the same on any rank count). Particles carry
+// the half volume and half mass (§6.1); the volume, mass, energy and momentum here are those of
+// the whole film (both halves).
+struct FilmDiagnostics {
+  double particles = 0.0;
+  double film_volume = 0.0;     // 2 Σ V [m³]
+  double film_mass = 0.0;       // 2 Σ m [kg]
+  double kinetic_energy = 0.0;  // Σ m |u|² [J]
+  double momentum[3] = {0.0, 0.0, 0.0};  // 2 Σ m u [kg·m/s]
+  double area = 0.0;            // Σ V/h [m²], the centre surface
+  double surfactant = 0.0;      // Σ (V/h) Γ [m²]
+  double min_h = 0.0, mean_h = 0.0, max_h = 0.0;  // numerical half-height [m] (mean over particles)
+  double max_speed = 0.0;       // [m/s]
+  std::vector<BubbleGas> bubbles;
+};
+
+class FilmSolver {
+ public:
+  explicit FilmSolver(const FilmParams& params);
+  explicit FilmSolver(const Deck& deck);
+
+  const FilmParams& params() const { return params_; }
+  // Declare the film fields (idempotent) and remember their ids.
+  const FilmFields& declare_fields(FieldRegistry& registry);
+  const FilmFields& fields() const { return fields_; }
+
+  // Fresh start (collective). Validates the scene's particles (V > 0, finite positions), sets
+  // m = ρV where the scene left m = 0, adds film.initial_surfactant to Γ, computes the normals
+  // (the scene's normals, when every particle has one, only fix their sign; otherwise closed
+  // bubbles are oriented outward and open films towards options.open_side), h, ĥ = h where the
+  // scene left ĥ = 0, seeds the vortices and fixes the gas constants.
+  void setup(StepContext& context, const FilmSetupOptions& options);
+  // Restart instead of setup (collective): the particles' checkpointed fields are in place;
+  // recompute what the first step reads that is not checkpointed (h). Continues bitwise as the
+  // uninterrupted run would.
+  void restore(StepContext& context, double spacing, std::vector<BubbleGas> bubbles);
+  // The solver's state outside the particle fields, for checkpoints: scalars "film.spacing",
+  // arrays "film.bubble_gas_constant" and "film.bubble_ambient_pressure" (one per bubble).
+  void save_state(PhysicsState& state) const;
+  void load_state(StepContext& context, const PhysicsState& state);  // restore() from saved state
+
+  // Diagnostics as CSV columns (names with units) and the matching row; the bubble columns are
+  // known only after setup() or restore().
+  std::vector<std::string> diagnostic_columns() const;
+  std::vector<double> diagnostic_row(const FilmDiagnostics& d) const;
+
+  // The passes of one step from `time` to `time + dt` (step number `step`).
+  std::vector<Pass> step_passes(double dt, double time, std::uint64_t step);
+  void advance(StepContext& context, double dt, double time, std::uint64_t step);
+
+  // Collective. The film's stable time step (the engine also clips to the frame remainder).
+  double stable_dt(StepContext& context) { return time_step_limits(context).dt(); }
+  FilmTimeStepLimits time_step_limits(StepContext& context);
+
+  // Collective.
+  FilmDiagnostics diagnostics(StepContext& context);
+  // Fill the output-only fields thickness_nm = 2ĥ·1e9, area = V/h (colour is io's; the frame writer adds owner_rank).
+  void fill_output_fields(StepContext& context);
+
+  // Per-bubble gas state (refreshed by every step, stable_dt and diagnostics).
+  const std::vector<BubbleGas>& bubbles() const { return bubbles_; }
+  double spacing() const { return spacing_; }
+  double support_radius() const { return params_.kernel_radius * spacing_; }
+  FilmNeighborRule neighbor_rule() const { return {support_radius(), params_.neighbor_normal_dot}; }
+
+ private:
+  void run_preliminaries(StepContext& context);
+  void run_advected_height(StepContext& context, double dt);
+  void run_diffusion(StepContext& context, double dt);
+  void run_bubble_gas(StepContext& context);
+  void run_forces(StepContext& context, double time);
+  void run_integrate(StepContext& context, double dt);
+  void run_frames(StepContext& context);
+  void run_height(StepContext& context);
+  void seed_vortices(StepContext& context);
+  void orient_initial_normals(StepContext& context, const FilmSetupOptions& options);
+  std::vector<std::array<double, 3>> bubble_centroids(StepContext& context);
+
+  FilmParams params_;
+  FilmFields fields_;
+  bool fields_declared_ = false;
+  double spacing_ = 0.0;
+  std::vector<BubbleGas> bubbles_;
+};
+
+}  // namespace tfsph

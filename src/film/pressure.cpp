@@ -1,0 +1,33 @@
+#include "film/pressure.hpp"
+
+#include "film/film_operators.hpp"
+#include "film/film_params.hpp"
+
+namespace tfsph {
+
+void compute_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
+                     const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h) {
+  surface_laplacian(n_owned, x, normal, half_volume, h, h, neighbors, rule, kappa_h);
+  for (size_t i = 0; i < n_owned; ++i) kappa_h[i] *= 0.5;
+}
+
+PressureCoefficients pressure_coefficients(const FilmParams& params) {
+  PressureCoefficients c;
+  c.height_stiffness = params.alpha_h * params.height_pressure_scale();
+  c.rest_half_thickness = params.rest_half_thickness;
+  c.height_offset = params.height_pressure_offset;
+  c.curvature_factor = 2.0 * params.alpha_k;
+  c.divergence_factor = 2.0 * params.alpha_d * params.viscosity;
+  return c;
+}
+
+void compute_pressure(size_t n_owned, const double* h, const double* gamma, const double* kappa_h,
+                      const double* divergence, const PressureCoefficients& c, double* pressure) {
+  const double offset = c.height_offset ? 1.0 : 0.0;
+  for (size_t i = 0; i < n_owned; ++i) {
+    pressure[i] = c.height_stiffness * (h[i] / c.rest_half_thickness - offset) -
+                  c.curvature_factor * gamma[i] * kappa_h[i] - c.divergence_factor * divergence[i];
+  }
+}
+
+}  // namespace tfsph
