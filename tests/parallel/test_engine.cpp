@@ -95,7 +95,9 @@ void check_species(Species s, std::uint64_t n, double support) {
   const FieldId fields[] = {tag, scratch};
   engine.mark_written(s, fields);
   engine.update_ghosts(s, fields);
-  if (world_size() > 1) EXPECT_GT(p.n_ghost(), 0u);
+  if (world_size() > 1) {
+    EXPECT_GT(p.n_ghost(), 0u);
+  }
   for (size_t g = p.n_owned(); g < p.n_total(); ++g) {
     const std::uint64_t id = p.ids()[g];
     auto pos = position_of(s, id);

@@ -96,6 +96,8 @@ TEST(KinematicScene, FiveHundredStepsFollowTheExactMotion) {
       ASSERT_EQ(ids[id], id);
     }
   }
-  if (size > 1) EXPECT_GT(engine.statistics().particles_migrated, 0u);
+  if (size > 1) {
+    EXPECT_GT(engine.statistics().particles_migrated, 0u);
+  }
   EXPECT_GT(engine.statistics().neighbor_builds, 10u);
 }
