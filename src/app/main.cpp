@@ -61,7 +61,10 @@ int run_tfsph(const CommandLine& command_line) {
     return kExitOk;
   }
   if (command_line.help_deck) {
-    Log::info(*command_line.help_deck == "markdown" ? deck_reference_markdown() : deck_reference_text());
+    // Printed as is: docs/deck.md is exactly this text (a test compares them).
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    if (rank == 0) std::cout << (*command_line.help_deck == "markdown" ? deck_reference_markdown() : deck_reference_text()) << std::flush;
     return kExitOk;
   }
   Deck deck = [&] {
