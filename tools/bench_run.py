@@ -16,7 +16,7 @@ import tempfile
 
 here = os.path.dirname(os.path.abspath(__file__))
 DONE = re.compile(r"done: (\d+) steps in ([\d.e+-]+) s, ([\d.e+-]+) us per particle-step \(wall\), ([\d.e+-]+) core-us per "
-                  r"particle-step, (\d+) ranks?, peak memory (\d+) MiB \(([\d.e+-]+) bytes per particle\)")
+                  r"particle-step, (\d+) ranks?, peak memory (\d+) MiB \(([\d.e+-]+) bytes per particle, ([\d.e+-]+) above the start-up baseline\)")
 
 
 def run(deck, ranks, steps, sets, tfsph, extra):
@@ -31,7 +31,7 @@ def run(deck, ranks, steps, sets, tfsph, extra):
     if p.returncode != 0 or not m:
         sys.exit(f"benchmark run failed ({' '.join(cmd)}):\n{p.stdout}\n{p.stderr}")
     return {"steps": int(m.group(1)), "wall": float(m.group(2)), "us": float(m.group(3)), "core_us": float(m.group(4)),
-            "mib": int(m.group(6)), "bytes_per_particle": float(m.group(7)), "log": p.stdout}
+            "mib": int(m.group(6)), "bytes_per_particle": float(m.group(7)), "above_baseline": float(m.group(8)), "log": p.stdout}
 
 
 def main():
@@ -48,11 +48,11 @@ def main():
     for n in args.ranks:
         results[n] = run(args.deck, n, args.steps, args.set, args.tfsph, ["-log_view"] if args.log_view and n == max(args.ranks) else [])
     t1 = results.get(1, {}).get("wall")
-    print(f"| case | ranks | steps | wall [s] | µs per particle-step | core-µs per particle-step | parallel efficiency | peak memory per particle [B] |")
-    print("|---|---|---|---|---|---|---|---|")
+    print(f"| case | ranks | steps | wall [s] | µs per particle-step | core-µs per particle-step | parallel efficiency | peak memory per particle [B] | above start-up baseline [B] |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for n, r in results.items():
         eff = f"{100 * t1 / (n * r['wall']):.0f}%" if t1 else "-"
-        print(f"| {args.label or os.path.basename(args.deck)} | {n} | {r['steps']} | {r['wall']:.3f} | {r['us']:.3g} | {r['core_us']:.3g} | {eff} | {r['bytes_per_particle']:.0f} |")
+        print(f"| {args.label or os.path.basename(args.deck)} | {n} | {r['steps']} | {r['wall']:.3f} | {r['us']:.3g} | {r['core_us']:.3g} | {eff} | {r['bytes_per_particle']:.0f} | {r['above_baseline']:.0f} |")
     if args.log_view:
         print(results[max(args.ranks)]["log"])
 

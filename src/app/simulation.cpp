@@ -38,6 +38,13 @@ std::string duration_text(double seconds) {
 
 std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
+// Largest resident set of this process so far (ru_maxrss is in KiB on Linux).
+double peak_resident_bytes() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) * 1024.0;
+}
+
 }  // namespace
 
 std::unique_ptr<Physics> make_physics(const Deck& deck) {
@@ -206,6 +213,7 @@ int Simulation::run() {
   PetscLogStageRegister("Output", &output_stage);
   PetscLogStagePush(setup_stage);
 
+  startup_resident_bytes_ = peak_resident_bytes();
   Log::set_verbosity(static_cast<int>(deck_.integer("run.verbosity")));
   set_up_output();
   EngineSettings settings;
@@ -316,17 +324,18 @@ int Simulation::run() {
   const std::uint64_t steps = step_ - run_start_step_;
   std::uint64_t particles = 0;
   for (const ParticleSet* p : species_view()) particles += global_count(comm_, *p);
-  // Peak resident memory, summed over ranks (ru_maxrss is in KiB on Linux).
-  struct rusage usage {};
-  getrusage(RUSAGE_SELF, &usage);
-  double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;
-  MPI_Allreduce(MPI_IN_PLACE, &peak_bytes, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  // Peak resident memory, summed over ranks, and above the start-up baseline (MPI, PETSc, the
+  // code itself) that does not grow with the particle count.
+  double peak[2] = {peak_resident_bytes(), startup_resident_bytes_};
+  MPI_Allreduce(MPI_IN_PLACE, peak, 2, MPI_DOUBLE, MPI_SUM, comm_);
+  const double peak_bytes = peak[0], above_baseline = peak[0] - peak[1];
   const double particle_steps = static_cast<double>(steps) * static_cast<double>(particles);
   Log::info(format("done: %" PRIu64 " steps in %.3f s, %.4g us per particle-step (wall), %.4g core-us per particle-step, "
-                   "%d rank%s, peak memory %.0f MiB (%.0f bytes per particle), t = %.9g s",
+                   "%d rank%s, peak memory %.0f MiB (%.0f bytes per particle, %.0f above the start-up baseline), t = %.9g s",
                    steps, wall, particle_steps > 0 ? wall * 1e6 / particle_steps : 0.0,
                    particle_steps > 0 ? wall * 1e6 * size_ / particle_steps : 0.0, size_, size_ == 1 ? "" : "s",
-                   peak_bytes / 1048576.0, particles ? peak_bytes / static_cast<double>(particles) : 0.0, time_));
+                   peak_bytes / 1048576.0, particles ? peak_bytes / static_cast<double>(particles) : 0.0,
+                   particles ? above_baseline / static_cast<double>(particles) : 0.0, time_));
   Log::close_file();
   return exit_code;
 }

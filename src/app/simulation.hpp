@@ -57,6 +57,7 @@ class Simulation {
   double run_start_wall_ = 0, frame_start_wall_ = 0;
   std::uint64_t frame_start_step_ = 0, run_start_step_ = 0;
   double run_start_time_ = 0;
+  double startup_resident_bytes_ = 0;
 };
 
 }  // namespace tfsph

@@ -59,10 +59,10 @@ NeighborList build_neighbor_list(std::span<const double> positions, size_t n_own
 
   NeighborList list;
   list.offset.assign(n_owned + 1, 0);
-  list.index.reserve(n_owned * 32);
   const double r2 = radius * radius;
   std::vector<std::uint32_t> found;
-  for (size_t i = 0; i < n_owned; ++i) {
+  // Collect the neighbours of owned particle i into `found`, ascending global id.
+  auto gather = [&](size_t i) {
     found.clear();
     const double xi = positions[3 * i], yi = positions[3 * i + 1], zi = positions[3 * i + 2];
     const std::int64_t cx = cell_coordinate(xi, inverse_size), cy = cell_coordinate(yi, inverse_size),
@@ -80,6 +80,17 @@ NeighborList build_neighbor_list(std::span<const double> positions, size_t n_own
           }
         }
     std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+  };
+  // Reserve from a 1-in-64 sample (plus 10%) so the index array does not double as it grows:
+  // the lists are most of a particle's memory.
+  size_t sampled = 0, sample_count = 0;
+  for (size_t i = 0; i < n_owned; i += 64, ++sample_count) {
+    gather(i);
+    sampled += found.size();
+  }
+  if (sample_count > 0) list.index.reserve(static_cast<size_t>(1.1 * static_cast<double>(sampled) / static_cast<double>(sample_count) * static_cast<double>(n_owned)) + 64);
+  for (size_t i = 0; i < n_owned; ++i) {
+    gather(i);
     list.index.insert(list.index.end(), found.begin(), found.end());
     list.offset[i + 1] = list.index.size();
   }
