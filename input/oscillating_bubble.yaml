@@ -26,10 +26,10 @@ film:
   vorticity_diffusivity: 1.0e-5   # m²/s
   vortices:
     count: 100
-    strength: 2.0           # 1/s
+    strength: 4.0           # 1/s
     radius: 0.05            # m
   impulses:
-    - {center: [0, 0, 0.5], radius: 0.125, direction: [0, 0, 0], acceleration: 0.05, start: 0.0, end: 1.0}
-    - {center: [0, 0, -0.5], radius: 0.125, direction: [0, 0, 0], acceleration: 0.05, start: 0.0, end: 1.0}
+    - {center: [0, 0, 0.5], radius: 0.125, direction: [0, 0, 0], acceleration: 0.15, start: 0.0, end: 1.0}
+    - {center: [0, 0, -0.5], radius: 0.125, direction: [0, 0, 0], acceleration: 0.15, start: 0.0, end: 1.0}
 checkpoint:
   time_interval: 1.0        # s
