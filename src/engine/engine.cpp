@@ -103,10 +103,11 @@ void Engine::positions_moved(Species s) {
       local_max2 = std::max(local_max2, d2);
     }
   }
-  int local_flag = (!same_particles || st.needs_rebuild || !std::isfinite(local_max2)) ? 1 : 0;
-  int flag = 0;
-  MPI_Allreduce(&local_flag, &flag, 1, MPI_INT, MPI_MAX, comm_);
-  const double max_move = std::sqrt(max(local_max2));
+  // One reduction for both: whether some rank must rebuild, and the largest move.
+  double reduced[2] = {(!same_particles || st.needs_rebuild || !std::isfinite(local_max2)) ? 1.0 : 0.0, local_max2};
+  MPI_Allreduce(MPI_IN_PLACE, reduced, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  const bool flag = reduced[0] > 0;
+  const double max_move = std::sqrt(reduced[1]);
   const double half_skin = 0.5 * settings_.skin_fraction * st.support;
   if (flag || max_move > half_skin) {
     const std::uint64_t rebalances_before = statistics_.rebalances;
@@ -166,13 +167,6 @@ double Engine::min(double local) {
   double result = local;
   MPI_Allreduce(&local, &result, 1, MPI_DOUBLE, MPI_MIN, comm_);
   return result;
-}
-
-size_t Engine::bytes() const {
-  size_t b = 0;
-  for (auto& sp : species_)
-    if (sp) b += sp->particles.bytes() + sp->neighbors.bytes() + sp->reference_position.capacity() * sizeof(double);
-  return b;
 }
 
 }  // namespace tfsph

@@ -62,8 +62,6 @@ class Engine final : public StepContext {
   const EngineStatistics& statistics() const { return statistics_; }
   const HaloPlan& halo(Species s) const { return state(s).halo; }
   FieldId position_field(Species s) const { return state(s).position; }
-  // Bytes held by particle arrays and neighbour lists on this rank.
-  size_t bytes() const;
 
  private:
   struct SpeciesState {

@@ -5,6 +5,8 @@
 // values are in 1/m², derivatives dW/dr in 1/m³.
 #include <numbers>
 
+#include "kernels/quintic_spline.hpp"
+
 namespace tfsph::kernels {
 
 // The paper's "fourth-order spline" [Tartakovsky and Meakin 2005] used for the numerical height
@@ -12,25 +14,13 @@ namespace tfsph::kernels {
 // W = 63/(478 π H²) [(3 − 3q)^5 − 6 (2 − 3q)^5 + 15 (1 − 3q)^5], q = r/H, each bracket only where
 // positive. 63/478 = 9·7/478 since the textbook form has smoothing length H/3 and σ = 7/(478π).
 inline double quintic2d(double r, double H) {
-  if (r >= H) return 0.0;  // test r, not 3r/H, which can round below 3 at r = H
-  const double s = 3.0 * r / H;
-  const double a = 3.0 - s, b = 2.0 - s, c = 1.0 - s;
-  double w = a * a * a * a * a;
-  if (b > 0.0) w -= 6.0 * (b * b * b * b * b);
-  if (c > 0.0) w += 15.0 * (c * c * c * c * c);
-  return 63.0 / (478.0 * std::numbers::pi * H * H) * w;
+  return 63.0 / (478.0 * std::numbers::pi * H * H) * detail::quintic_spline(r, H);
 }
 
 // dW/dr of quintic2d (<= 0).
 inline double quintic2d_derivative(double r, double H) {
-  if (r >= H) return 0.0;  // test r, not 3r/H, which can round below 3 at r = H
-  const double s = 3.0 * r / H;
-  const double a = 3.0 - s, b = 2.0 - s, c = 1.0 - s;
-  double d = a * a * a * a;
-  if (b > 0.0) d -= 6.0 * (b * b * b * b);
-  if (c > 0.0) d += 15.0 * (c * c * c * c);
   // d/dr of (k − 3r/H)^5 is −15/H (k − 3r/H)^4.
-  return -15.0 / H * 63.0 / (478.0 * std::numbers::pi * H * H) * d;
+  return -15.0 / H * 63.0 / (478.0 * std::numbers::pi * H * H) * detail::quintic_spline_fourth_powers(r, H);
 }
 
 // Spiky kernel [Müller et al. 2003], 2D form: W = 10/(π H⁵) (H − r)³. Used for gradients,

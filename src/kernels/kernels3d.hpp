@@ -4,6 +4,8 @@
 // are in 1/m³, derivatives dW/dr in 1/m⁴.
 #include <numbers>
 
+#include "kernels/quintic_spline.hpp"
+
 namespace tfsph::kernels {
 
 // Poly6 [Müller et al. 2003]: W = 315/(64 π H⁹) (H² − r²)³.
@@ -42,24 +44,13 @@ inline double spiky3d_derivative(double r, double H) {
 // (The textbook σ = 1/(120 π h³) with h = H/3 gives 27/120 = 9/40; the authors' code writes
 // 81/(359 π), 0.3% too large.)
 inline double quintic3d(double r, double H) {
-  if (r >= H) return 0.0;  // test r, not 3r/H, which can round below 3 at r = H
-  const double s = 3.0 * r / H;
-  const double a = 3.0 - s, b = 2.0 - s, c = 1.0 - s;
-  double w = a * a * a * a * a;
-  if (b > 0.0) w -= 6.0 * (b * b * b * b * b);
-  if (c > 0.0) w += 15.0 * (c * c * c * c * c);
-  return 9.0 / (40.0 * std::numbers::pi * H * H * H) * w;
+  return 9.0 / (40.0 * std::numbers::pi * H * H * H) * detail::quintic_spline(r, H);
 }
 
 // dW/dr of quintic3d (<= 0).
 inline double quintic3d_derivative(double r, double H) {
-  if (r >= H) return 0.0;  // test r, not 3r/H, which can round below 3 at r = H
-  const double s = 3.0 * r / H;
-  const double a = 3.0 - s, b = 2.0 - s, c = 1.0 - s;
-  double d = a * a * a * a;
-  if (b > 0.0) d -= 6.0 * (b * b * b * b);
-  if (c > 0.0) d += 15.0 * (c * c * c * c);
-  return -15.0 / H * 9.0 / (40.0 * std::numbers::pi * H * H * H) * d;
+  // d/dr of (k − 3r/H)^5 is −15/H (k − 3r/H)^4.
+  return -15.0 / H * 9.0 / (40.0 * std::numbers::pi * H * H * H) * detail::quintic_spline_fourth_powers(r, H);
 }
 
 }  // namespace tfsph::kernels

@@ -9,16 +9,10 @@ namespace tfsph {
 Decomposition::Decomposition(MPI_Comm comm) : comm_(comm) {
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &size_);
-  // Before the first build: a balanced tree of empty cuts would be arbitrary; make rank 0 own all.
-  nodes_.assign(1, Node{0, 1, -1, 0, -1, -1});
-  if (size_ > 1) {
-    // Root splits at +inf: everything goes left to rank 0's subtree until build().
-    std::vector<std::uint32_t> none;
-    nodes_.clear();
-    std::span<const double> empty_positions;
-    std::span<const std::uint64_t> empty_weights;
-    build_node(0, size_, none, empty_positions, empty_weights);
-  }
+  // Before the first build there are no particles: every cut lies at +infinity, so rank 0 owns
+  // all of space (collective, like build()).
+  std::vector<std::uint32_t> none;
+  build_node(0, size_, none, {}, {});
 }
 
 void Decomposition::build(std::span<const double> positions, std::span<const std::uint64_t> weights) {

@@ -37,8 +37,7 @@ std::vector<double> wide_values(size_t n) {
 
 TEST(ExactSum, CancellationIsExact) {
   EXPECT_EQ(serial_exact({1e100, 1.0, -1e100}), 1.0);
-  EXPECT_EQ(serial_exact({0.1, 0.2, -0.3}), 0.1 + 0.2 - 0.3 == 0 ? 0.0 : serial_exact({0.1, 0.2, -0.3}));
-  // 0.1 + 0.2 - 0.3 in exact binary arithmetic is 2^-54 + ... : compare with long double.
+  // 0.1 + 0.2 - 0.3 of the three doubles is exactly representable in long double's 64 bits.
   long double exact = static_cast<long double>(0.1) + static_cast<long double>(0.2) - static_cast<long double>(0.3);
   EXPECT_EQ(serial_exact({0.1, 0.2, -0.3}), static_cast<double>(exact));
   EXPECT_EQ(serial_exact({}), 0.0);
