@@ -42,7 +42,8 @@ class Engine final : public StepContext {
   void distribute();
   // Collective: particles were added or removed on some ranks; rebuild at the next
   // positions_moved() (or now, with rebuild_now = true).
-  void particles_changed(Species s, bool rebuild_now = false);
+  void particles_changed(Species s, bool rebuild_now);
+  void particles_changed(Species s) override { particles_changed(s, true); }
   // Tell the engine the current step, for the periodic imbalance check.
   void set_step(std::uint64_t step) { step_ = step; }
 

@@ -30,6 +30,10 @@ class StepContext {
   // Owned positions changed: the engine migrates particles and rebuilds neighbour lists when
   // the skin is used up, else refreshes ghost positions. Particle indices may change.
   virtual void positions_moved(Species s) = 0;
+  // Collective: owned particles of this species were added or removed on some ranks (reseeding,
+  // transitions). Migrates, rebuilds ghosts and neighbour lists now; every ghost field is stale
+  // afterwards, and particle indices may change.
+  virtual void particles_changed(Species s) = 0;
   // Global reductions (collective). Sums are exact, hence independent of the rank count.
   virtual void sum(std::span<ExactAccumulator> accumulators) = 0;
   virtual double max(double local) = 0;

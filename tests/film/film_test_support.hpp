@@ -26,6 +26,7 @@ class SerialFilmContext final : public StepContext {
   void update_ghosts(Species, std::span<const FieldId>) override {}
   void mark_written(Species, std::span<const FieldId>) override {}
   void positions_moved(Species) override { dirty_ = true; }
+  void particles_changed(Species) override { dirty_ = true; }
   void sum(std::span<ExactAccumulator>) override {}
   double max(double local) override { return local; }
   double min(double local) override { return local; }
