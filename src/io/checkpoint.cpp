@@ -555,7 +555,6 @@ void write_checkpoint(MPI_Comm comm, const std::string& directory, const std::ve
   const int rank = comm_rank(comm);
   const std::string file_name = checkpoint_file_name(meta.step);
   const std::string final_path = (fs::path(directory) / file_name).string();
-  const std::string temporary = final_path + ".tmp";
   const h5::Context ctx("checkpoint '" + final_path + "'");
 
   run_collective(comm, [&] { validate_for_write(species, meta, keep); });
@@ -602,23 +601,9 @@ void write_checkpoint(MPI_Comm comm, const std::string& directory, const std::ve
     if (error) ctx.fail("cannot create directory '" + directory + "': " + error.message());
   });
 
-  try {
+  h5::publish_through_temporary(comm, ctx, final_path, true, [&](const std::string& temporary) {
     write_checkpoint_file(comm, ctx, temporary, layouts, meta);
-    run_collective(comm, [&] {
-      if (rank != 0) return;
-      h5::fsync_path(temporary, false);
-      std::error_code error;
-      fs::rename(temporary, final_path, error);
-      if (error) ctx.fail("cannot rename '" + temporary + "': " + error.message());
-      h5::fsync_path(directory, true);
-    });
-  } catch (const Error&) {
-    if (rank == 0) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-    }
-    throw;
-  }
+  });
   // The new checkpoint is complete; now move the pointer and prune.
   run_collective(comm, [&] {
     if (rank != 0) return;

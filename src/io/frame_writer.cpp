@@ -260,7 +260,6 @@ void FrameWriter::write(MPI_Comm comm, int frame_index, double time, std::uint64
   MPI_Comm_size(comm, &size);
   const std::string file_name = frame_index >= 0 ? frame_file_name(frame_index) : std::string("frame_invalid.h5");
   const std::string final_path = (fs::path(directory_) / file_name).string();
-  const std::string temporary = final_path + ".tmp";
   const h5::Context ctx("frame '" + final_path + "'");
 
   std::vector<SpeciesPlan> plans;
@@ -300,7 +299,7 @@ void FrameWriter::write(MPI_Comm comm, int frame_index, double time, std::uint64
   FrameRecord record;
   record.index = frame_index;
   record.time = time;
-  try {
+  h5::publish_through_temporary(comm, ctx, final_path, false, [&](const std::string& temporary) {
     {
       h5::Handle file, transfer;
       run_collective(comm, [&] {
@@ -382,17 +381,8 @@ void FrameWriter::write(MPI_Comm comm, int frame_index, double time, std::uint64
         h5::write_attribute(ctx, file.get(), "format", std::string(kFrameFormat));
         ctx.check(file.close(), "close after writing attributes");
       }
-      std::error_code error;
-      fs::rename(temporary, final_path, error);
-      if (error) ctx.fail("cannot rename '" + temporary + "': " + error.message());
     });
-  } catch (const Error&) {
-    if (rank == 0) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-    }
-    throw;
-  }
+  });
 
   run_collective(comm, [&] {
     if (rank != 0) return;

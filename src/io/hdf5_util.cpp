@@ -377,6 +377,33 @@ void replace_file_atomically(const std::string& path, const std::string& text, b
   }
 }
 
+void publish_through_temporary(MPI_Comm comm, const Context& ctx, const std::string& path, bool durable,
+                               const std::function<void(const std::string& temporary)>& write) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const std::string temporary = path + ".tmp";
+  try {
+    write(temporary);
+    run_collective(comm, [&] {
+      if (rank != 0) return;
+      if (durable) fsync_path(temporary, false);
+      std::error_code error;
+      std::filesystem::rename(temporary, path, error);
+      if (error) ctx.fail("cannot rename '" + temporary + "': " + error.message());
+      if (durable) {
+        const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+        fsync_path(parent.empty() ? std::string(".") : parent.string(), true);
+      }
+    });
+  } catch (const Error&) {
+    if (rank == 0) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+    }
+    throw;
+  }
+}
+
 std::string shortest(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,6 +115,13 @@ bool valid_link_name(const std::string& name);
 void fsync_path(const std::string& path, bool is_directory);
 // Write `text` to `path`.tmp, fsync, rename over `path`, fsync the directory.
 void replace_file_atomically(const std::string& path, const std::string& text, bool durable);
+
+// Collective: `write(temporary)` makes the whole file at `path`.tmp (every rank takes part); then
+// rank 0 fsyncs it (when `durable`), renames it over `path` and fsyncs the directory. On any
+// failure rank 0 removes the temporary and the Error propagates, so `path` is either the old file
+// or the complete new one, never a partial one.
+void publish_through_temporary(MPI_Comm comm, const Context& ctx, const std::string& path, bool durable,
+                               const std::function<void(const std::string& temporary)>& write);
 
 // Shortest text that reads back to the same double (std::to_chars).
 std::string shortest(double value);
