@@ -27,7 +27,7 @@ const std::vector<Entry>& film_field_table() {
       {&FilmFields::vorticity, {"vorticity", 1, kStateField, "1/s", "carried vorticity zeta (6.4)"}},
       {&FilmFields::normal, {"normal", 3, kStateField, "1", "unit normal of the film (outward on bubbles)"}},
       {&FilmFields::bubble, {"bubble", 1, kStateField, "1", "index of the closed bubble, -1 for none"}},
-      {&FilmFields::boundary, {"boundary", 1, kStateField, "1", "0 fluid, 1 fixed rim particle"}},
+      {&FilmFields::boundary, {"boundary", 1, kStateField, "1", "0 fluid, k >= 1 rim particle of solid k-1 (boundaries)"}},
       {&FilmFields::h, {"h", 1, kDerived, "m", "numerical half-height, eq. (11)"}},
       {&FilmFields::gamma, {"gamma", 1, kDerived, "N/m", "surface tension gamma = gamma0 - gamma_a Gamma"}},
       {&FilmFields::two_kappa_c, {"two_kappa_c", 1, kDerived, "1/m", "twice the mean curvature, eq. (21)"}},

@@ -17,7 +17,10 @@ struct FilmFields {
   FieldId vorticity = -1;    // ζ (1) 1/s
   FieldId normal = -1;       // n (3), state because its sign is continued from the last step
   FieldId bubble = -1;       // bubble index (1), −1 when not part of a closed bubble
-  FieldId boundary = -1;     // 0 fluid, 1 fixed rim particle (1)
+  // 0 = fluid; k >= 1 = rim particle attached to solid k − 1 of FilmParams::solids (the deck
+  // table `boundaries`). Rim particles never take forces and move rigidly with their solid's
+  // velocity (x += v·dt, u = v). Without solids every k >= 1 is a fixed rim that never moves.
+  FieldId boundary = -1;     // (1)
   // Derived, recomputed every step; ghosted because neighbours read them, migrated so frames
   // written after a step are complete (kGhosted|kOutput|kMigrated).
   FieldId h = -1;            // numerical half-height (1) m, eq. (11)

@@ -24,14 +24,23 @@ void add_tangential_forces(const FilmForceInput& in, unsigned terms, double* acc
     const double area_i = V[i] / h[i];
     double f_pressure[3] = {0.0, 0.0, 0.0}, grad_gamma[3] = {0.0, 0.0, 0.0};
     double f_viscous[3] = {0.0, 0.0, 0.0}, a_vortex[3] = {0.0, 0.0, 0.0};
+    const bool walls = in.boundary != nullptr;
+    const bool difference_pressure = walls && in.near_wall_difference && in.boundary[i] == 0.0 &&
+                                     in.wall_distance[i] < in.near_wall_distance;
     FilmPair pair;
     for (std::uint32_t j : in.neighbors->of(i)) {
       if (!film_pair(in.rule, &x[3 * i], &n[3 * i], &x[3 * j], &n[3 * j], pair)) continue;
       double grad[3];
       spiky_gradient(pair, H, grad);
-      const double area_j = V[j] / h[j];
-      const double h_pair = 0.5 * (h[i] + h[j]);
-      if (pressure) {
+      const bool rim_j = walls && in.boundary[j] != 0.0;
+      const double area_j = rim_j ? area_i : V[j] / h[j];
+      const double h_pair = rim_j ? h[i] : 0.5 * (h[i] + h[j]);
+      if (pressure && difference_pressure) {
+        if (!rim_j) {
+          const double c = V[i] * area_j * (in.pressure[j] - in.pressure[i]);
+          for (int k = 0; k < 3; ++k) f_pressure[k] -= c * grad[k];
+        }
+      } else if (pressure) {
         // Symmetric in (i, j) operation by operation, so the pair forces cancel exactly.
         const double c = (V[i] * V[j]) * h_pair * (qi + in.pressure[j] / (h[j] * h[j]));
         for (int k = 0; k < 3; ++k) f_pressure[k] -= c * grad[k];

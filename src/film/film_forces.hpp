@@ -36,6 +36,17 @@ struct FilmForceInput {
   FilmNeighborRule rule{0.0, 0.2};
   double viscosity = 0.0;              // μ [Pa·s]
   double vorticity_confinement = 0.0;  // c_ζ
+  // Near-wall treatment (§6.2, §7.4; reference-code.md §1.12), used when boundary != null:
+  //  * a fluid particle with wall_distance[i] < near_wall_distance takes the pressure force in
+  //    the difference form over its fluid neighbours, f_i = −V_i Σ_{j fluid} A_j (p_j − p_i) ∇W_ij
+  //    (zero for a uniform p however the neighbourhood is cut; the symmetric form would push it
+  //    into the wall), unless near_wall_difference is false;
+  //  * in the Marangoni (difference) and viscous (Laplacian) sums a rim neighbour's area A_j
+  //    (and h_j in h̄_ij) is replaced by i's, since a rim particle's own h is that of a half disk.
+  const double* boundary = nullptr;       // 0 fluid, != 0 rim (film_fields.hpp)
+  const double* wall_distance = nullptr;  // φ of the nearest solid, per owned particle [m]
+  double near_wall_distance = 0.0;        // [m]
+  bool near_wall_difference = true;
 };
 
 // One neighbour loop for the selected terms:

@@ -75,7 +75,7 @@ void nominal_velocity_difference(const double* xi, const double* ni, const doubl
 
 void surface_divergence(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                         const double* h, const double* velocity, const NeighborList& neighbors,
-                        const FilmNeighborRule& rule, double* divergence) {
+                        const FilmNeighborRule& rule, double* divergence, const double* boundary) {
   const double H = rule.support;
   for (size_t i = 0; i < n_owned; ++i) {
     const double* ui = &velocity[3 * i];
@@ -89,7 +89,8 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
       double e1j[3];
       if (!(pair.rt_len > 0.0) || !unit_tangent(pair.r, &normal[3 * j], e1j)) continue;
       const double u_along = (vec3::dot(&velocity[3 * j], e1j) - vec3::dot(ui, pair.rt) / pair.rt_len);
-      sum += half_volume[j] / h[j] * u_along * kernels::spiky2d_derivative(pair.rt_len, H);
+      const double area_j = (boundary && boundary[j] != 0.0) ? half_volume[i] / h[i] : half_volume[j] / h[j];
+      sum += area_j * u_along * kernels::spiky2d_derivative(pair.rt_len, H);
     }
     divergence[i] = sum;
   }

@@ -77,10 +77,13 @@ void difference_gradient(size_t n_owned, const double* x, const double* normal, 
 void nominal_velocity_difference(const double* xi, const double* ni, const double* ui, const double* xj,
                                  const double* nj, const double* uj, double out[3]);
 
-// Surface divergence of eq. (13): (∇_s·u_s)_i = Σ_j A_j ũ_ij·∇_s W_ij.
+// Surface divergence of eq. (13): (∇_s·u_s)_i = Σ_j A_j ũ_ij·∇_s W_ij. With `boundary` (0 fluid,
+// != 0 rim; used when solids exist) a rim neighbour's area is replaced by A_i, as in the other
+// difference operators near walls (reference-code.md §1.12): a rim particle's own h is that of a
+// half neighbourhood, so its V/h would double its weight.
 void surface_divergence(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                         const double* h, const double* velocity, const NeighborList& neighbors,
-                        const FilmNeighborRule& rule, double* divergence);
+                        const FilmNeighborRule& rule, double* divergence, const double* boundary = nullptr);
 
 // Surface Laplacian of eq. (13): (∇²_s f)_i = Σ_j A_j (f_j − f_i) 2|∇_s W_ij|/|r~_ij|.
 void surface_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "boundary/solids_from_deck.hpp"
 #include "config/deck.hpp"
 #include "core/error.hpp"
 
@@ -46,6 +47,17 @@ FilmParams film_params_from_deck(const Deck& deck) {
   p.cfl = deck.real("run.cfl");
   p.max_speed = deck.real("run.max_speed");
   p.seed = static_cast<std::uint64_t>(deck.integer("run.seed"));
+  p.solids = solids_from_deck(deck);
+  p.boundary.velocity_correction = deck.boolean("film.boundary.velocity_correction");
+  p.boundary.wall_margin = deck.real("film.boundary.wall_margin");
+  p.boundary.compensation = deck.boolean("film.boundary.compensation");
+  p.boundary.near_wall_difference = deck.string("film.boundary.near_wall_gradient") == "difference";
+  p.boundary.near_wall_distance = deck.real("film.boundary.near_wall_distance");
+  p.reseeding.enabled = deck.boolean("film.reseeding.enabled");
+  p.reseeding.threshold = deck.real("film.reseeding.threshold");
+  p.reseeding.probability = deck.real("film.reseeding.probability");
+  p.reseeding.perturbation = deck.real("film.reseeding.perturbation");
+  p.reseeding.interval = deck.real("film.reseeding.interval");
   validate_film_params(p);
   return p;
 }
@@ -100,6 +112,16 @@ void validate_film_params(const FilmParams& p) {
   }
   require(std::isfinite(p.cfl) && p.cfl > 0 && p.cfl <= 1, "run.cfl must be in (0, 1]");
   require(std::isfinite(p.max_speed) && p.max_speed > 0, "run.max_speed must be > 0 (m/s)");
+  for (const ImplicitSolid& solid : p.solids) validate_solid(solid);
+  const FilmBoundarySettings& b = p.boundary;
+  require(std::isfinite(b.wall_margin) && b.wall_margin >= 0, "film.boundary.wall_margin must be >= 0 (spacings)");
+  require(std::isfinite(b.near_wall_distance) && b.near_wall_distance >= 0,
+          "film.boundary.near_wall_distance must be >= 0 (support radii)");
+  const FilmReseedSettings& r = p.reseeding;
+  require(std::isfinite(r.threshold) && r.threshold > 0, "film.reseeding.threshold must be > 0 (spacings)");
+  require(r.probability >= 0 && r.probability <= 1, "film.reseeding.probability must be in [0, 1]");
+  require(std::isfinite(r.perturbation) && r.perturbation >= 0, "film.reseeding.perturbation must be >= 0 (spacings)");
+  require(std::isfinite(r.interval) && r.interval >= 0, "film.reseeding.interval must be >= 0 (s)");
 }
 
 }  // namespace tfsph

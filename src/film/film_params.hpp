@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "boundary/implicit_solid.hpp"
+
 namespace tfsph {
 
 class Deck;
@@ -17,6 +19,24 @@ struct FilmImpulse {
   std::array<double, 3> direction{0.0, 0.0, 0.0};  // zero: along the inward normal −n_i
   double acceleration = 0.0;                        // m/s²
   double start = 0.0, end = 0.0;                    // s
+};
+
+// Solid walls and rims (§7.4), deck keys film.boundary.*. Active only when `solids` is not empty.
+struct FilmBoundarySettings {
+  bool velocity_correction = true;   // boundary/velocity_correction.hpp
+  double wall_margin = 0.5;          // in spacings Δx: the correction keeps fluid at φ >= margin·Δx
+  bool compensation = true;          // clone-stamp compensation of h (Fig. 12), film/boundary_compensation.hpp
+  bool near_wall_difference = true;  // difference-form pressure gradient near walls (else symmetric)
+  double near_wall_distance = 1.0;   // in support radii H: "near a wall" means φ < this × H
+};
+
+// Reseeding at rims (§7.3), deck keys film.reseeding.*; film/reseeding.hpp.
+struct FilmReseedSettings {
+  bool enabled = false;
+  double threshold = 1.5;     // gap in spacings Δx above which a rim particle reseeds
+  double probability = 1.0;   // chance per rim particle and reseeding step
+  double perturbation = 0.3;  // tangential offset of the new particle, in spacings Δx
+  double interval = 1e-3;     // s between reseeding steps; 0 = every step
 };
 
 struct FilmParams {
@@ -49,6 +69,10 @@ struct FilmParams {
   double cfl = 0.1;                     // C of the time-step rule
   double max_speed = 100.0;             // [m/s], faster particles stop the run
   std::uint64_t seed = 1;               // counter-based random numbers
+  // Solids of the deck table `boundaries`; rim particles with boundary = k + 1 belong to solids[k].
+  std::vector<ImplicitSolid> solids;
+  FilmBoundarySettings boundary;
+  FilmReseedSettings reseeding;
 
   // ρc² with the capillary speed scale c² = γ0/(ρ h0): the unit of the height pressure (Pa).
   double height_pressure_scale() const { return gamma0 / rest_half_thickness; }

@@ -6,17 +6,20 @@
 #include <string>
 #include <unordered_map>
 
+#include "boundary/velocity_correction.hpp"
 #include "config/deck.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/random.hpp"
 #include "film/advected_height.hpp"
+#include "film/boundary_compensation.hpp"
 #include "film/curvature.hpp"
 #include "film/film_forces.hpp"
 #include "film/film_operators.hpp"
 #include "film/height.hpp"
 #include "film/normals.hpp"
 #include "film/pressure.hpp"
+#include "film/reseeding.hpp"
 #include "film/transport.hpp"
 #include "geometry/vec3.hpp"
 
@@ -47,8 +50,7 @@ void FilmSolver::restore(StepContext& context, double spacing, std::vector<Bubbl
     fail("film restart: film.closed_bubble is true but the checkpoint holds no bubble gas state");
   spacing_ = spacing;
   bubbles_ = std::move(bubbles);
-  run_pass(context, Pass{"FilmHeight", kFilm, {fields_.position, fields_.normal, fields_.half_volume}, {fields_.h},
-                         [this](StepContext& c) { run_height(c); }});
+  run_pass(context, Pass{"FilmHeight", kFilm, height_reads(), {fields_.h}, [this](StepContext& c) { run_height(c); }});
 }
 
 void FilmSolver::save_state(PhysicsState& state) const {
@@ -60,6 +62,11 @@ void FilmSolver::save_state(PhysicsState& state) const {
   }
   state.arrays["film.bubble_gas_constant"] = constants;
   state.arrays["film.bubble_ambient_pressure"] = ambient;
+  if (has_walls()) state.scalars["film.time"] = time_;
+  if (params_.reseeding.enabled) {
+    state.scalars["film.reseeded_particles"] = reseeded_particles_;
+    state.scalars["film.reseeded_volume"] = reseeded_volume_;
+  }
 }
 
 void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
@@ -77,6 +84,12 @@ void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
       bubbles[b].ambient_pressure = ambient->second[b];
     }
   }
+  auto reseeded = state.scalars.find("film.reseeded_particles");
+  auto reseeded_volume = state.scalars.find("film.reseeded_volume");
+  reseeded_particles_ = reseeded != state.scalars.end() ? reseeded->second : 0.0;
+  auto saved_time = state.scalars.find("film.time");
+  time_ = saved_time != state.scalars.end() ? saved_time->second : 0.0;
+  reseeded_volume_ = reseeded_volume != state.scalars.end() ? reseeded_volume->second : 0.0;
   restore(context, spacing->second, std::move(bubbles));
 }
 
@@ -86,6 +99,10 @@ std::vector<std::string> FilmSolver::diagnostic_columns() const {
                                       "momentum_x_kg_m_s", "momentum_y_kg_m_s", "momentum_z_kg_m_s", "film_area_m2",
                                       "surfactant_m2",    "h_min_m",          "h_mean_m",         "h_max_m",
                                       "max_speed_m_s"};
+  if (params_.reseeding.enabled) {
+    columns.push_back("reseeded_particles");
+    columns.push_back("reseeded_volume_m3");
+  }
   for (size_t b = 0; b < bubbles_.size(); ++b) {
     columns.push_back("bubble" + std::to_string(b) + "_volume_m3");
     columns.push_back("bubble" + std::to_string(b) + "_pressure_Pa");
@@ -97,6 +114,10 @@ std::vector<double> FilmSolver::diagnostic_row(const FilmDiagnostics& d) const {
   std::vector<double> row = {d.film_volume,  d.film_mass, d.kinetic_energy, d.momentum[0],
                              d.momentum[1], d.momentum[2],  d.area,      d.surfactant,     d.min_h,
                              d.mean_h,      d.max_h,        d.max_speed};
+  if (params_.reseeding.enabled) {
+    row.push_back(d.reseeded_particles);
+    row.push_back(d.reseeded_volume);
+  }
   for (const BubbleGas& b : d.bubbles) {
     row.push_back(b.volume);
     row.push_back(b.pressure);
@@ -159,6 +180,7 @@ void FilmSolver::setup(StepContext& context, const FilmSetupOptions& options) {
   if (!(options.spacing > 0.0 && std::isfinite(options.spacing)))
     fail("film setup: the particle spacing must be > 0 (got " + std::to_string(options.spacing) + " m)");
   spacing_ = options.spacing;
+  time_ = 0.0;
   ParticleSet& ps = context.particles(kFilm);
   const size_t n = ps.n_owned();
 
@@ -179,6 +201,16 @@ void FilmSolver::setup(StepContext& context, const FilmSetupOptions& options) {
         problem = particle_name(ps, i) + " has mass " + std::to_string(m[i]) + " kg; it must be > 0";
       surfactant[i] += params_.initial_surfactant;
     }
+    // Rim markers: with solids, boundary = k + 1 must name solid k.
+    const double* boundary = ps.data(fields_.boundary);
+    const double solids = static_cast<double>(params_.solids.size());
+    for (size_t i = 0; i < n && problem.empty(); ++i) {
+      const double b = boundary[i];
+      if (!(b >= 0.0 && b == std::floor(b)) || (solids > 0.0 && b > solids))
+        problem = particle_name(ps, i) + " has boundary " + std::to_string(b) +
+                  "; it must be 0 (fluid) or k + 1 for a solid k of the " + std::to_string(params_.solids.size()) +
+                  " in 'boundaries'";
+    }
   }
   check_collective(context.comm(), problem);
 
@@ -194,12 +226,20 @@ void FilmSolver::setup(StepContext& context, const FilmSetupOptions& options) {
     bubbles_.resize(static_cast<size_t>(count));
   }
 
+  if (has_walls()) {
+    // Rim particles move with their solid from the first step on (the divergence reads u).
+    double* u = ps.data(fields_.velocity);
+    const double* boundary = ps.data(fields_.boundary);
+    for (size_t i = 0; i < n; ++i)
+      if (boundary[i] != 0.0)
+        for (int k = 0; k < 3; ++k)
+          u[3 * i + k] = params_.solids[static_cast<size_t>(boundary[i]) - 1].velocity[static_cast<size_t>(k)];
+  }
   orient_initial_normals(context, options);
   const FieldId frame_reads[] = {fields_.position, fields_.normal};
   run_pass(context, Pass{"FilmFrames", kFilm, {frame_reads[0], frame_reads[1]}, {fields_.normal},
                          [this](StepContext& c) { run_frames(c); }});
-  run_pass(context, Pass{"FilmHeight", kFilm, {fields_.position, fields_.normal, fields_.half_volume}, {fields_.h},
-                         [this](StepContext& c) { run_height(c); }});
+  run_pass(context, Pass{"FilmHeight", kFilm, height_reads(), {fields_.h}, [this](StepContext& c) { run_height(c); }});
   {
     const double* h = ps.data(fields_.h);
     double* h_adv = ps.data(fields_.h_adv);
@@ -282,12 +322,14 @@ void FilmSolver::seed_vortices(StepContext& context) {
 // ---------------------------------------------------------------------------------------------
 // The step
 
-std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t /*step*/) {
+std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t step) {
   const FilmFields& f = fields_;
   std::vector<Pass> passes;
-  passes.push_back({"FilmPreliminaries", kFilm, {f.position, f.velocity, f.normal, f.half_volume, f.h},
+  std::vector<FieldId> preliminary_reads = {f.position, f.velocity, f.normal, f.half_volume, f.h};
+  if (has_walls()) preliminary_reads.push_back(f.boundary);  // κ_h skips rim neighbours
+  passes.push_back({"FilmPreliminaries", kFilm, preliminary_reads,
                     {f.gamma, f.divergence, f.kappa_h, f.two_kappa_c, f.pressure},
-                    [this](StepContext& c) { run_preliminaries(c); }});
+                    [this, time](StepContext& c) { run_preliminaries(c, time); }});
   passes.push_back({"FilmAdvectedHeight", kFilm, {}, {f.h_adv}, [this, dt](StepContext& c) { run_advected_height(c, dt); }});
   if (params_.surfactant_diffusivity > 0.0 || params_.vorticity_diffusivity > 0.0)
     passes.push_back({"FilmDiffusion", kFilm, {f.position, f.normal, f.half_volume, f.h, f.surfactant, f.vorticity},
@@ -300,25 +342,42 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
     if (params_.gamma_a != 0.0) force_reads.push_back(f.gamma);
     if (params_.viscosity != 0.0) force_reads.push_back(f.velocity);
     if (params_.vorticity_confinement != 0.0) force_reads.push_back(f.vorticity);
+    if (has_walls()) force_reads.push_back(f.boundary);
   }
   passes.push_back({"FilmForces", kFilm, force_reads, {f.acceleration},
                     [this, time](StepContext& c) { run_forces(c, time); }});
   // Integrate also moves the particles; it tells the engine by positions_moved(), which brings
   // the ghost positions up to date, so position is not listed as written.
   passes.push_back({"FilmIntegrate", kFilm, {}, {f.velocity},
-                    [this, dt](StepContext& c) { run_integrate(c, dt); }});
+                    [this, dt, time](StepContext& c) { run_integrate(c, dt, time); }});
   passes.push_back({"FilmFrames", kFilm, {f.position, f.normal}, {f.normal}, [this](StepContext& c) { run_frames(c); }});
-  passes.push_back({"FilmHeight", kFilm, {f.position, f.normal, f.half_volume}, {f.h},
-                    [this](StepContext& c) { run_height(c); }});
+  passes.push_back({"FilmHeight", kFilm, height_reads(), {f.h}, [this](StepContext& c) { run_height(c); }});
+  // Reseeding at rims (§7.3) at the end of the step, on the final positions and frames; the
+  // pass reads the parents' fields, which may be ghosts.
+  if (params_.reseeding.enabled && is_reseeding_step(time, dt, params_.reseeding.interval))
+    passes.push_back({"FilmReseed", kFilm,
+                      {f.position, f.normal, f.boundary, f.velocity, f.mass, f.half_volume, f.h_adv, f.surfactant,
+                       f.vorticity, f.bubble},
+                      {}, [this, time, dt, step](StepContext& c) { run_reseed(c, time + dt, step); }});
   return passes;
 }
 
 void FilmSolver::advance(StepContext& context, double dt, double time, std::uint64_t step) {
   if (!(dt > 0.0 && std::isfinite(dt))) fail("film step " + std::to_string(step) + ": time step " + std::to_string(dt) + " s must be > 0");
+  time_ = time + dt;  // the time of the positions FilmHeight (and FilmReseed) see
   for (const Pass& pass : step_passes(dt, time, step)) run_pass(context, pass);
 }
 
-void FilmSolver::run_preliminaries(StepContext& context) {
+std::vector<double> FilmSolver::wall_distances(StepContext& context, double time) {
+  ParticleSet& ps = context.particles(kFilm);
+  const size_t n = ps.n_owned();
+  const double* x = ps.data(fields_.position);
+  std::vector<double> phi(n);
+  for (size_t i = 0; i < n; ++i) phi[i] = nearest_solid(params_.solids, &x[3 * i], time).phi;
+  return phi;
+}
+
+void FilmSolver::run_preliminaries(StepContext& context, double time) {
   ParticleSet& ps = context.particles(kFilm);
   const NeighborList& nl = context.neighbors(kFilm);
   const size_t n = ps.n_owned();
@@ -333,17 +392,33 @@ void FilmSolver::run_preliminaries(StepContext& context) {
   compute_surface_tension(n, ps.data(fields_.surfactant), params_.gamma0, params_.gamma_a, gamma);
   {
     ScopedEvent event("FilmDivergence");
-    surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence);
+    surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence,
+                       has_walls() ? ps.data(fields_.boundary) : nullptr);
   }
   {
     ScopedEvent event("FilmKappaH");
-    compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h);
+    if (has_walls())
+      compute_kappa_h_without_rims(n, x, normal, V, h, ps.data(fields_.boundary), nl, rule, kappa_h);
+    else
+      compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h);
   }
   {
     ScopedEvent event("FilmCurvature");
     compute_mean_curvature(n, x, normal, V, h, nl, rule, ps.data(fields_.two_kappa_c));
   }
-  compute_pressure(n, h, gamma, kappa_h, divergence, pressure_coefficients(params_), ps.data(fields_.pressure));
+  if (!has_walls()) {
+    compute_pressure(n, h, gamma, kappa_h, divergence, pressure_coefficients(params_), ps.data(fields_.pressure));
+    return;
+  }
+  // Within 2Δx of a wall (and on rim particles) the κ_h and divergence pressures are cut, as the
+  // authors do (reference-code.md §1.12): their one-sided sums there are noise, not physics.
+  std::vector<double> kappa_cut(kappa_h, kappa_h + n), divergence_cut(divergence, divergence + n);
+  const std::vector<double> phi = wall_distances(context, time);
+  const double* boundary = ps.data(fields_.boundary);
+  for (size_t i = 0; i < n; ++i)
+    if (boundary[i] != 0.0 || phi[i] < 2.0 * spacing_) kappa_cut[i] = divergence_cut[i] = 0.0;
+  compute_pressure(n, h, gamma, kappa_cut.data(), divergence_cut.data(), pressure_coefficients(params_),
+                   ps.data(fields_.pressure));
 }
 
 void FilmSolver::run_advected_height(StepContext& context, double dt) {
@@ -421,6 +496,14 @@ void FilmSolver::run_forces(StepContext& context, double time) {
     in.rule = neighbor_rule();
     in.viscosity = params_.viscosity;
     in.vorticity_confinement = params_.vorticity_confinement;
+    std::vector<double> phi;
+    if (has_walls()) {
+      phi = wall_distances(context, time);
+      in.boundary = ps.data(fields_.boundary);
+      in.wall_distance = phi.data();
+      in.near_wall_distance = params_.boundary.near_wall_distance * support_radius();
+      in.near_wall_difference = params_.boundary.near_wall_difference;
+    }
     unsigned terms = kPressureForce | kViscousForce | kVorticityForce;
     if (params_.gamma_a != 0.0) terms |= kMarangoniForce;
     add_tangential_forces(in, terms, a);
@@ -432,7 +515,7 @@ void FilmSolver::run_forces(StepContext& context, double time) {
   add_periodic_force(n, params_.periodic_amplitude, params_.periodic_period, time, a);
 }
 
-void FilmSolver::run_integrate(StepContext& context, double dt) {
+void FilmSolver::run_integrate(StepContext& context, double dt, double time) {
   ParticleSet& ps = context.particles(kFilm);
   const size_t n = ps.n_owned();
   double* x = ps.data(fields_.position);
@@ -444,9 +527,20 @@ void FilmSolver::run_integrate(StepContext& context, double dt) {
     if (boundary[i] != 0.0) continue;
     for (int k = 0; k < 3; ++k) u[3 * i + k] += a[3 * i + k] * dt;
   }
+  if (has_walls()) {
+    // §7.4: no fluid particle enters a wall (φ at the new time, margin wall_margin·Δx).
+    if (params_.boundary.velocity_correction)
+      correct_wall_velocities(params_.solids, n, x, boundary, time + dt, dt, params_.boundary.wall_margin * spacing_, u);
+    // Rim particles move rigidly with their solid.
+    for (size_t i = 0; i < n; ++i) {
+      if (boundary[i] == 0.0) continue;
+      const std::array<double, 3>& v = params_.solids[static_cast<size_t>(boundary[i]) - 1].velocity;
+      for (int k = 0; k < 3; ++k) u[3 * i + k] = v[static_cast<size_t>(k)];
+    }
+  }
   check_film_speeds(context.comm(), n, ps.ids().data(), x, u, params_.max_speed);
   for (size_t i = 0; i < n; ++i) {
-    if (boundary[i] != 0.0) continue;
+    if (boundary[i] != 0.0 && !has_walls()) continue;
     for (int k = 0; k < 3; ++k) x[3 * i + k] += u[3 * i + k] * dt;
   }
   context.positions_moved(kFilm);
@@ -458,17 +552,95 @@ void FilmSolver::run_frames(StepContext& context) {
                   ps.data(fields_.normal));
 }
 
+std::vector<FieldId> FilmSolver::height_reads() const {
+  std::vector<FieldId> reads = {fields_.position, fields_.normal, fields_.half_volume};
+  if (has_walls() && params_.boundary.compensation) reads.push_back(fields_.boundary);
+  return reads;
+}
+
 void FilmSolver::run_height(StepContext& context) {
   ParticleSet& ps = context.particles(kFilm);
   const size_t n = ps.n_owned();
   double* h = ps.data(fields_.h);
-  compute_numerical_height(n, ps.data(fields_.position), ps.data(fields_.normal), ps.data(fields_.half_volume),
-                           context.neighbors(kFilm), neighbor_rule(), h);
+  if (has_walls() && params_.boundary.compensation)
+    compute_compensated_height(n, ps.data(fields_.position), ps.data(fields_.normal), ps.data(fields_.half_volume),
+                               ps.data(fields_.boundary), context.neighbors(kFilm), neighbor_rule(),
+                               HeightCompensation{true, true, &params_.solids, time_, 0.5 * spacing_}, h);
+  else
+    compute_numerical_height(n, ps.data(fields_.position), ps.data(fields_.normal), ps.data(fields_.half_volume),
+                             context.neighbors(kFilm), neighbor_rule(), h);
   std::string problem;
   for (size_t i = 0; i < n && problem.empty(); ++i)
     if (!(h[i] > 0.0 && std::isfinite(h[i])))
       problem = particle_name(ps, i) + " has numerical height " + std::to_string(h[i]) + " m";
   check_collective(context.comm(), problem);
+}
+
+void FilmSolver::run_reseed(StepContext& context, double time, std::uint64_t step) {
+  ParticleSet& ps = context.particles(kFilm);
+  ReseedInput in;
+  in.n_owned = ps.n_owned();
+  in.x = ps.data(fields_.position);
+  in.normal = ps.data(fields_.normal);
+  in.boundary = ps.data(fields_.boundary);
+  in.ids = ps.ids().data();
+  in.neighbors = &context.neighbors(kFilm);
+  in.rule = neighbor_rule();
+  in.solids = &params_.solids;
+  in.time = time;
+  in.spacing = spacing_;
+  in.wall_margin = params_.boundary.wall_margin * spacing_;
+  in.settings = params_.reseeding;
+  in.seed = params_.seed;
+  in.step = step;
+  std::vector<ReseedChild> children;
+  run_collective(context.comm(), [&] { children = find_reseed_children(in); });
+
+  // Copy the parents' state before the ghosts go (§7.3: m, V, ĥ, Γ, ζ, n, bubble of j; u_j/2).
+  struct Copy {
+    FieldId field;
+    double scale;
+  };
+  const Copy copies[] = {{fields_.velocity, 0.5}, {fields_.mass, 1.0},       {fields_.half_volume, 1.0},
+                         {fields_.h_adv, 1.0},    {fields_.surfactant, 1.0}, {fields_.vorticity, 1.0},
+                         {fields_.normal, 1.0},   {fields_.bubble, 1.0}};
+  std::vector<std::vector<double>> values(children.size());
+  ExactAccumulator sums[2];
+  for (size_t c = 0; c < children.size(); ++c) {
+    for (const Copy& copy : copies) {
+      const int components = ps.fields().spec(copy.field).components;
+      const double* src = ps.data(copy.field) + components * children[c].parent;
+      for (int k = 0; k < components; ++k) values[c].push_back(copy.scale * src[k]);
+    }
+    sums[0].add(1.0);
+    sums[1].add(2.0 * ps.data(fields_.half_volume)[children[c].parent]);
+  }
+  context.sum(sums);
+  if (sums[0].value() == 0.0) return;  // the same decision on every rank
+  reseeded_particles_ += sums[0].value();
+  reseeded_volume_ += sums[1].value();
+
+  ps.drop_ghosts();
+  for (size_t c = 0; c < children.size(); ++c) {
+    const size_t k = ps.add_owned(children[c].id);
+    for (int d = 0; d < 3; ++d) ps.data(fields_.position)[3 * k + d] = children[c].x[d];
+    size_t offset = 0;
+    for (const Copy& copy : copies) {
+      const int components = ps.fields().spec(copy.field).components;
+      for (int d = 0; d < components; ++d) ps.data(copy.field)[components * k + d] = values[c][offset++];
+    }
+    ps.data(fields_.boundary)[k] = 0.0;
+  }
+  context.particles_changed(kFilm);
+  // What the next step reads and nobody checkpoints: frames (the new particles' PCA normal;
+  // the others' come out as before where their neighbourhood did not change) and h.
+  const FieldId frame_reads[] = {fields_.position, fields_.normal};
+  context.update_ghosts(kFilm, frame_reads);
+  run_frames(context);
+  context.mark_written(kFilm, std::span<const FieldId>(&fields_.normal, 1));
+  context.update_ghosts(kFilm, height_reads());
+  run_height(context);
+  context.mark_written(kFilm, std::span<const FieldId>(&fields_.h, 1));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -484,8 +656,13 @@ FilmTimeStepLimits FilmSolver::time_step_limits(StepContext& context) {
   const double* surfactant = ps.data(fields_.surfactant);
   double speed2 = 0.0, h_min = std::numeric_limits<double>::infinity(), h_max = 0.0;
   double min_surfactant = std::numeric_limits<double>::infinity();
+  // With solids, rim particles (their h is that of a half neighbourhood) are left out of the
+  // thickness limits; their speed (a moving rim) still counts.
+  const double* boundary = ps.data(fields_.boundary);
+  const bool skip_rims = has_walls();
   for (size_t i = 0; i < n; ++i) {
     speed2 = std::max(speed2, vec3::dot(&u[3 * i], &u[3 * i]));
+    if (skip_rims && boundary[i] != 0.0) continue;
     h_min = std::min(h_min, h[i]);
     h_max = std::max(h_max, h[i]);
     min_surfactant = std::min(min_surfactant, surfactant[i]);
@@ -515,7 +692,9 @@ FilmDiagnostics FilmSolver::diagnostics(StepContext& context) {
   const double* m = ps.data(fields_.mass);
   const double* h = ps.data(fields_.h);
   const double* surfactant = ps.data(fields_.surfactant);
-  enum { kCount, kVolume, kMass, kEnergy, kPx, kPy, kPz, kArea, kSurfactant, kHeight, kSums };
+  enum { kCount, kVolume, kMass, kEnergy, kPx, kPy, kPz, kArea, kSurfactant, kHeight, kFluid, kSums };
+  const double* boundary = ps.data(fields_.boundary);
+  const bool skip_rims = has_walls();
   std::vector<ExactAccumulator> sums(kSums);
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min, speed2 = 0.0;
   for (size_t i = 0; i < n; ++i) {
@@ -527,10 +706,12 @@ FilmDiagnostics FilmSolver::diagnostics(StepContext& context) {
     for (int k = 0; k < 3; ++k) sums[kPx + k].add(2.0 * m[i] * ui[k]);
     sums[kArea].add(V[i] / h[i]);
     sums[kSurfactant].add(V[i] / h[i] * surfactant[i]);
+    speed2 = std::max(speed2, vec3::dot(ui, ui));
+    if (skip_rims && boundary[i] != 0.0) continue;  // h statistics over the fluid (see time_step_limits)
     sums[kHeight].add(h[i]);
+    sums[kFluid].add(1.0);
     h_min = std::min(h_min, h[i]);
     h_max = std::max(h_max, h[i]);
-    speed2 = std::max(speed2, vec3::dot(ui, ui));
   }
   context.sum(sums);
   FilmDiagnostics d;
@@ -543,8 +724,11 @@ FilmDiagnostics FilmSolver::diagnostics(StepContext& context) {
   d.surfactant = sums[kSurfactant].value();
   d.min_h = context.min(h_min);
   d.max_h = context.max(h_max);
-  d.mean_h = d.particles > 0.0 ? sums[kHeight].value() / d.particles : 0.0;
+  const double fluid = sums[kFluid].value();
+  d.mean_h = fluid > 0.0 ? sums[kHeight].value() / fluid : 0.0;
   d.max_speed = std::sqrt(context.max(speed2));
+  d.reseeded_particles = reseeded_particles_;
+  d.reseeded_volume = reseeded_volume_;
   if (!bubbles_.empty()) run_bubble_gas(context);
   d.bubbles = bubbles_;
   return d;

@@ -18,9 +18,25 @@
 //   FilmIntegrate      (local, speed check)   writes u, x                         (Alg. 3 l. 6–7)
 //   FilmFrames         reads x n              writes n                            (Alg. 3 l. 8)
 //   FilmHeight         reads x n V            writes h                            (Alg. 3 l. 9)
-// Fixed rim particles (boundary = 1) take part in every sum but never move. There is no
-// clone-stamp compensation (§7.4): a rim should be a band of fixed particles at least 2H wide,
-// so the fluid next to it, and the rim particles it reads, have full neighbourhoods.
+//   FilmReseed         reads x n u m V ĥ Γ ζ  adds particles at rims            (§7.3, optional)
+//                      then, if any were added, FilmFrames and FilmHeight again
+//
+// Boundaries (§7.4; docs/architecture.md "Boundaries and reseeding"). The scene marks rim
+// particles with boundary = k + 1 for solid k of params().solids (the deck table `boundaries`)
+// and fills them like fluid particles (x, V, n). Rim particles take part in every neighbour sum
+// but never take forces; they move rigidly with their solid (u = v_solid, x += v_solid·dt).
+// With solids present: fluid velocities are corrected against the walls in FilmIntegrate
+// (boundary/velocity_correction.hpp), h uses the clone-stamp compensation of Fig. 12
+// (film/boundary_compensation.hpp), κ_h skips rim neighbours and the κ_h and divergence
+// pressures are cut within 2Δx of a wall, and fluid particles within film.boundary.
+// near_wall_distance·H of a wall take the difference-form pressure gradient (film_forces.hpp).
+// Without solids (every existing deck) none of this runs: a rim (boundary != 0) is a fixed band.
+// Reseeded particles get ids (1<<63) | (step<<28) | rim_id (film/reseeding.hpp).
+// The compensation and the reseeding assume ONE row of rim particles, spaced about Δx, on the
+// solid's centre line (the wire's axis, or on the plane): the clone stamp mirrors about that row,
+// and every rim particle with a fluid neighbour may reseed. With a band of several rim rows set
+// film.boundary.compensation = false (the band then fills the neighbourhoods itself) and keep
+// reseeding off, or inner rows would reseed too.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -59,8 +75,11 @@ struct FilmDiagnostics {
   double momentum[3] = {0.0, 0.0, 0.0};  // 2 Σ m u [kg·m/s]
   double area = 0.0;            // Σ V/h [m²], the centre surface
   double surfactant = 0.0;      // Σ (V/h) Γ [m²]
-  double min_h = 0.0, mean_h = 0.0, max_h = 0.0;  // numerical half-height [m] (mean over particles)
+  // Numerical half-height [m] (mean over particles); with solids over the fluid particles only.
+  double min_h = 0.0, mean_h = 0.0, max_h = 0.0;
   double max_speed = 0.0;       // [m/s]
+  double reseeded_particles = 0.0;  // cumulative count of reseeded particles (§7.3)
+  double reseeded_volume = 0.0;     // cumulative film volume 2ΣV they added [m³]
   std::vector<BubbleGas> bubbles;
 };
 
@@ -85,12 +104,15 @@ class FilmSolver {
   // uninterrupted run would.
   void restore(StepContext& context, double spacing, std::vector<BubbleGas> bubbles);
   // The solver's state outside the particle fields, for checkpoints: scalars "film.spacing",
-  // arrays "film.bubble_gas_constant" and "film.bubble_ambient_pressure" (one per bubble).
+  // arrays "film.bubble_gas_constant" and "film.bubble_ambient_pressure" (one per bubble), and
+  // with reseeding on "film.reseeded_particles" and "film.reseeded_volume" (cumulative), and with
+  // solids "film.time" (the time of the positions, where the moving solids are).
   void save_state(PhysicsState& state) const;
   void load_state(StepContext& context, const PhysicsState& state);  // restore() from saved state
 
   // Diagnostics as CSV columns (names with units) and the matching row; the bubble columns are
-  // known only after setup() or restore().
+  // known only after setup() or restore(). With reseeding on, two more: reseeded_particles and
+  // reseeded_volume_m3 (cumulative).
   std::vector<std::string> diagnostic_columns() const;
   std::vector<double> diagnostic_row(const FilmDiagnostics& d) const;
 
@@ -114,12 +136,17 @@ class FilmSolver {
   FilmNeighborRule neighbor_rule() const { return {support_radius(), params_.neighbor_normal_dot}; }
 
  private:
-  void run_preliminaries(StepContext& context);
+  void run_preliminaries(StepContext& context, double time);
   void run_advected_height(StepContext& context, double dt);
   void run_diffusion(StepContext& context, double dt);
   void run_bubble_gas(StepContext& context);
   void run_forces(StepContext& context, double time);
-  void run_integrate(StepContext& context, double dt);
+  void run_integrate(StepContext& context, double dt, double time);
+  void run_reseed(StepContext& context, double time, std::uint64_t step);
+  std::vector<double> wall_distances(StepContext& context, double time);
+  bool has_walls() const { return !params_.solids.empty(); }
+  // Fields FilmHeight reads from neighbours (boundary too when the compensation needs it).
+  std::vector<FieldId> height_reads() const;
   void run_frames(StepContext& context);
   void run_height(StepContext& context);
   void seed_vortices(StepContext& context);
@@ -131,6 +158,8 @@ class FilmSolver {
   bool fields_declared_ = false;
   double spacing_ = 0.0;
   std::vector<BubbleGas> bubbles_;
+  double reseeded_particles_ = 0.0, reseeded_volume_ = 0.0;  // cumulative, checkpointed
+  double time_ = 0.0;  // time of the current positions (moving solids); checkpointed with walls
 };
 
 }  // namespace tfsph

@@ -29,6 +29,13 @@ struct FilmParams;
 void compute_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
                      const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h);
 
+// κ_h next to rims (solids present): for fluid i the sum runs over fluid neighbours only, since a
+// rim particle's h is that of a half neighbourhood and would read as a steep thickness drop;
+// rim particles get 0. boundary: 0 fluid, != 0 rim.
+void compute_kappa_h_without_rims(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                                  const double* h, const double* boundary, const NeighborList& neighbors,
+                                  const FilmNeighborRule& rule, double* kappa_h);
+
 // Coefficients of eq. (20) in SI.
 struct PressureCoefficients {
   double height_stiffness = 0.0;     // α_h ρc² = α_h γ0/h0 [Pa]

@@ -25,3 +25,16 @@ foreach(case FlatFilmAtRestStaysAtRest HeightPressureWithoutOffsetKeepsTheDistri
   set_tests_properties(test_film_validation.${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "${TFSPH_TEST_ENV}")
 endforeach()
 tfsph_mpi_test(test_film_ranks SOURCES test_film_ranks.cpp DEPENDS film_test_support tfsph_engine RANKS 1 2 3)
+# Rims, walls and reseeding (§7.3, §7.4).
+# One ctest entry per case (the gravity case runs 2 × 1000 steps), so each stays well under 30 s.
+add_executable(test_film_boundaries test_film_boundaries.cpp ${PROJECT_SOURCE_DIR}/tests/mpi_test_main.cpp)
+target_link_libraries(test_film_boundaries PRIVATE film_test_support tfsph_boundary GTest::gtest)
+foreach(case StraightEdgeHeightWithinTwoPercent CircularRimHeight FilmAtRestInARimStaysAtRest
+             DiskUnderGravityInARimWithReseeding ReseedIdsAndSchedule ReseedChildrenAreUnbiasedAndKeyed
+             RestartWithReseedingIsBitwise)
+  add_test(NAME test_film_boundaries.${case}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${TFSPH_MPIEXEC_FLAGS} -n 1 $<TARGET_FILE:test_film_boundaries>
+            --gtest_filter=FilmBoundaries.${case})
+  set_tests_properties(test_film_boundaries.${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "${TFSPH_TEST_ENV}")
+endforeach()
+tfsph_mpi_test(test_film_rim_ranks SOURCES test_film_rim_ranks.cpp DEPENDS film_test_support tfsph_engine RANKS 1 2 3)
