@@ -9,17 +9,26 @@
 #include "geometry/mesh_sampling.hpp"
 #include "geometry/triangle_mesh.hpp"
 #include "io/interference_colour.hpp"
+#include "scenes/rim_scenes.hpp"
 
 namespace tfsph {
+
+void FilmSceneParticles::add(const std::array<double, 3>& x, const std::array<double, 3>& n, double volume,
+                             const std::array<double, 3>& u, double rim, double half_mass, double advected_height) {
+  position.insert(position.end(), x.begin(), x.end());
+  normal.insert(normal.end(), n.begin(), n.end());
+  velocity.insert(velocity.end(), u.begin(), u.end());
+  half_volume.push_back(volume);
+  boundary.push_back(rim);
+  mass.push_back(half_mass);
+  h_adv.push_back(advected_height);
+}
 
 namespace {
 
 void add_particle(FilmSceneParticles& s, const std::array<double, 3>& x, const std::array<double, 3>& n, double volume,
                   const std::array<double, 3>& u = {0, 0, 0}) {
-  s.position.insert(s.position.end(), x.begin(), x.end());
-  s.normal.insert(s.normal.end(), n.begin(), n.end());
-  s.velocity.insert(s.velocity.end(), u.begin(), u.end());
-  s.half_volume.push_back(volume);
+  s.add(x, n, volume, u);
 }
 
 // A square lattice of spacing dx over [-L/2, L/2]² (flat) or inside radius R − dx/2 (disk),
@@ -102,6 +111,14 @@ FilmSceneParticles make_film_scene_particles(const Deck& deck) {
     lattice(deck, s, false);
   } else if (type == "disk_film") {
     lattice(deck, s, true);
+  } else if (type == "rim_disk") {
+    make_rim_disk(deck, s);
+  } else if (type == "square_frame") {
+    make_square_frame(deck, s);
+  } else if (type == "catenoid") {
+    make_catenoid(deck, s);
+  } else if (type == "half_bubble") {
+    make_half_bubble(deck, s);
   } else {
     throw Error(deck.origin("scene.type") + ": unknown film scene '" + type + "'");
   }
@@ -132,7 +149,9 @@ class FilmScenePhysics final : public Physics {
       }
       p.data(f.half_volume)[i] = scene_.half_volume[id];
       p.data(f.bubble)[i] = bubble ? 0.0 : -1.0;
-      p.data(f.boundary)[i] = 0.0;
+      p.data(f.boundary)[i] = scene_.boundary[id];
+      p.data(f.mass)[i] = scene_.mass[id];
+      p.data(f.h_adv)[i] = scene_.h_adv[id];
     }
   }
 

@@ -8,8 +8,15 @@
 //               scene.spacing (or size/sqrt(film_particles)), optional Gaussian thickness bump
 //   disk_film   a disk of scene.radius in the plane z = center.z, lattice inside it, optional
 //               centripetal initial velocity −rate·(x − c) within centripetal_radius·radius
+// Rim scenes (scenes/rim_scenes.hpp; the deck's `boundaries` table must hold the matching solids):
+//   rim_disk     a disk in a circular rim (Newton profile Fig. 11, Rayleigh–Taylor Fig. 9)
+//   square_frame a square film in a square frame (Fig. 8)
+//   catenoid     a cylinder between two coaxial circular rims (Figs. 13, 17)
+//   half_bubble  a hemisphere standing on a plane (Fig. 7)
 // Every film starts at the rest half-thickness h0: V_i = h0 · (area per particle).
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "config/deck.hpp"
 #include "engine/physics.hpp"
@@ -21,10 +28,17 @@ std::unique_ptr<Physics> make_film_scene(const Deck& deck);
 // The initial particles of a film scene on every rank (the same list everywhere, in id order).
 struct FilmSceneParticles {
   std::vector<double> position, normal, velocity, half_volume;  // 3, 3, 3, 1 per particle
+  // 1 per particle: rim flag (0 fluid, k >= 1 fixed to solid k − 1 of `boundaries`), half mass
+  // (0 = ρV, set by the solver) and advected half-height (0 = h, set by the solver).
+  std::vector<double> boundary, mass, h_adv;
   double spacing = 0;          // mean particle spacing [m]
   bool closed = false;         // a closed surface: bubble index 0 when film.closed_bubble
   std::array<double, 3> centre{0, 0, 0};
   size_t size() const { return half_volume.size(); }
+  // Append one particle (its id is its index).
+  void add(const std::array<double, 3>& x, const std::array<double, 3>& n, double volume,
+           const std::array<double, 3>& u = {0, 0, 0}, double rim = 0.0, double half_mass = 0.0,
+           double advected_height = 0.0);
 };
 FilmSceneParticles make_film_scene_particles(const Deck& deck);
 

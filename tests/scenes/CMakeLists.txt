@@ -1,1 +1,7 @@
 tfsph_mpi_test(test_kinematic SOURCES test_kinematic.cpp DEPENDS tfsph_scenes)
+tfsph_unit_test(test_rim_scenes SOURCES test_rim_scenes.cpp DEPENDS tfsph_scenes)
+# The catenoid deck at reduced size through the executable: error to the analytic catenoid < 0.06.
+add_test(NAME scenes_catenoid_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_catenoid_run.py ${CMAKE_CURRENT_BINARY_DIR}/catenoid_run)
+set_tests_properties(scenes_catenoid_run PROPERTIES TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
