@@ -105,21 +105,33 @@ SolidDistance nearest_solid(const std::vector<ImplicitSolid>& solids, const doub
   return best;
 }
 
+void wall_distances(const std::vector<ImplicitSolid>& solids, size_t n, const double* x, double time, double* phi) {
+  for (size_t i = 0; i < n; ++i) phi[i] = nearest_solid(solids, &x[3 * i], time).phi;
+}
+
 void validate_solid(const ImplicitSolid& s) {
-  auto require = [&s](bool ok, const std::string& what) {
-    if (!ok) fail(s.name + ": " + what);
+  // Messages name the entry's key, e.g. "boundaries[0].axis must be a unit vector (circular_rim)".
+  const size_t paren = s.name.find(" (");
+  const std::string entry = s.name.empty() ? "solid" : s.name.substr(0, paren);
+  const std::string kind = paren == std::string::npos ? "" : s.name.substr(paren);
+  auto require = [&](bool ok, const std::string& what) {
+    if (!ok) fail(entry + "." + what + kind);
   };
   auto finite = [](const V3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
-  require(finite(s.center) && finite(s.axis) && finite(s.edge_direction) && finite(s.velocity),
-          "center, axis, edge_direction and velocity must be finite");
+  require(finite(s.center), "center must be finite");
+  require(finite(s.axis), "axis must be finite");
+  require(finite(s.edge_direction), "edge_direction must be finite");
+  require(finite(s.velocity), "velocity must be finite");
   require(std::fabs(norm(s.axis) - 1.0) < 1e-9, "axis must be a unit vector");
   require(std::isfinite(s.radius) && s.radius > 0.0, "radius must be > 0 (m)");
   require(std::isfinite(s.wire_radius) && s.wire_radius >= 0.0, "wire_radius must be >= 0 (m)");
   if (s.type == SolidType::kCircularRim || s.type == SolidType::kSquareFrame)
-    require(s.wire_radius < s.radius, "wire_radius must be smaller than radius");
+    require(s.wire_radius < s.radius, "wire_radius must be smaller than " + entry + ".radius");
   if (s.type == SolidType::kSquareFrame) {
     require(std::fabs(norm(s.edge_direction) - 1.0) < 1e-9, "edge_direction must be a unit vector");
-    require(std::fabs(dot(s.edge_direction, s.axis)) < 1e-6, "edge_direction must be perpendicular to axis");
+    require(std::fabs(dot(s.edge_direction, s.axis)) < 1e-6,
+            "edge_direction must be perpendicular to " + entry + ".axis (their cosine is " +
+                std::to_string(dot(s.edge_direction, s.axis)) + ")");
   }
 }
 

@@ -14,6 +14,7 @@
 //   tube          a cylinder of `radius` about the line through centre along axis; `inside`
 //                 true: fluid inside (φ = R − ρ), false: fluid outside (φ = ρ − R)
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,17 @@ SolidDistance solid_distance(const ImplicitSolid& solid, const double* x, double
 // The nearest wall among several (smallest φ); phi = +inf when the list is empty.
 // `index` receives the solid's index (−1 when empty).
 SolidDistance nearest_solid(const std::vector<ImplicitSolid>& solids, const double* x, double time, int* index = nullptr);
+
+// The solid a particle's `boundary` marker names (boundary = k + 1 for solids[k]); null for a
+// fluid particle (0) or a marker outside the list.
+inline const ImplicitSolid* solid_of(const std::vector<ImplicitSolid>& solids, double boundary) {
+  if (!(boundary >= 1.0)) return nullptr;
+  const auto k = static_cast<size_t>(boundary) - 1;
+  return k < solids.size() ? &solids[k] : nullptr;
+}
+
+// phi[i] = nearest_solid(solids, x_i, time).phi for n particles (x: 3 per particle).
+void wall_distances(const std::vector<ImplicitSolid>& solids, size_t n, const double* x, double time, double* phi);
 
 // Throws tfsph::Error naming solid.name when a parameter is out of range (non-unit axis is
 // normalised by the reader, so here: radius > 0, wire_radius >= 0, edge ⟂ axis, finite values).

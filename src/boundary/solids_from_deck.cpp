@@ -21,7 +21,7 @@ SolidType solid_type(const std::string& name) {
 // Unit vector or an error naming the entry.
 std::array<double, 3> unit(std::array<double, 3> v, const std::string& where, const std::string& what) {
   const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(len > 0.0) || !std::isfinite(len)) fail(where + ": " + what + " must be a non-zero finite vector");
+  if (!(len > 0.0) || !std::isfinite(len)) fail(where + what + " must be a non-zero finite vector");
   for (double& c : v) c /= len;
   return v;
 }
@@ -37,15 +37,11 @@ std::vector<ImplicitSolid> solids_from_deck(const Deck& deck) {
     ImplicitSolid s;
     s.type = solid_type(type);
     s.name = "boundaries[" + std::to_string(k) + "] (" + type + ")";
-    const std::string where = e.origin() + ": " + s.name;
+    const std::string where = e.origin() + ": boundaries[" + std::to_string(k) + "].";
     s.center = e.vector3("center");
     s.axis = unit(e.vector3("axis"), where, "axis");
-    if (s.type == SolidType::kSquareFrame) {
-      s.edge_direction = unit(e.vector3("edge_direction"), where, "edge_direction");
-      const double c = s.edge_direction[0] * s.axis[0] + s.edge_direction[1] * s.axis[1] + s.edge_direction[2] * s.axis[2];
-      if (std::fabs(c) > 1e-6)
-        fail(where + ": edge_direction must be perpendicular to axis (their cosine is " + std::to_string(c) + ")");
-    }
+    // Perpendicular to axis: validate_solid checks it below.
+    if (s.type == SolidType::kSquareFrame) s.edge_direction = unit(e.vector3("edge_direction"), where, "edge_direction");
     s.radius = e.real("radius");
     s.wire_radius = e.real("wire_radius");
     s.inside = e.boolean("inside");

@@ -1,5 +1,7 @@
 #include "boundary/velocity_correction.hpp"
 
+#include <cmath>
+
 namespace tfsph {
 
 bool correct_wall_velocity(const std::vector<ImplicitSolid>& solids, const double* x, double new_time, double dt,
@@ -7,6 +9,8 @@ bool correct_wall_velocity(const std::vector<ImplicitSolid>& solids, const doubl
   if (solids.empty()) return false;
   int k = -1;
   const SolidDistance d = nearest_solid(solids, x, new_time, &k);
+  // No solid named, or a non-finite distance (x not finite): nothing sensible to correct against.
+  if (k < 0 || static_cast<size_t>(k) >= solids.size() || !std::isfinite(d.phi)) return false;
   const double* n = d.normal;
   const double* vw = solids[static_cast<size_t>(k)].velocity.data();
   bool changed = false;

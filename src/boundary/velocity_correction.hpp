@@ -18,7 +18,8 @@
 
 namespace tfsph {
 
-// Corrects u in place for one particle; returns true when it changed u. No-op without solids.
+// Corrects u in place for one particle; returns true when it changed u. No-op (false) without
+// solids, or when φ at x is not finite (e.g. a NaN position): the caller's checks report those.
 bool correct_wall_velocity(const std::vector<ImplicitSolid>& solids, const double* x, double new_time, double dt,
                            double margin, double* u);
 

@@ -17,7 +17,8 @@ void compute_compensated_height(size_t n_owned, const double* x, const double* n
     const bool fluid = boundary[i] == 0.0;
     // B: the nearest rim neighbour (list order is ascending id, so a tie keeps the lower id).
     bool has_rim = false;
-    double beta[3] = {0.0, 0.0, 0.0}, best = 0.0;
+    double beta[3] = {0.0, 0.0, 0.0}, best = 0.0, to_b[3] = {0.0, 0.0, 0.0};
+    std::uint32_t b = 0;
     if (fluid && options.mirror) {
       for (std::uint32_t j : neighbors.of(i)) {
         if (boundary[j] == 0.0) continue;
@@ -29,28 +30,22 @@ void compute_compensated_height(size_t n_owned, const double* x, const double* n
         if (!has_rim || d2 < best) {
           has_rim = true;
           best = d2;
-          tangential_part(d, ni, beta);
+          b = j;
+          for (int c = 0; c < 3; ++c) to_b[c] = d[c];
         }
       }
     }
-    if (has_rim && options.solids) {
-      // Re-find B's solid (B is the nearest rim neighbour found above) and project on its normal.
-      for (std::uint32_t j : neighbors.of(i)) {
-        if (boundary[j] == 0.0) continue;
-        const double* xj = &x[3 * j];
-        if (!is_film_neighbor(rule, xi, ni, xj, &normal[3 * j])) continue;
-        double d[3];
-        vec3::sub(xj, xi, d);
-        if (vec3::dot(d, d) != best) continue;
-        const long k = static_cast<long>(boundary[j]) - 1;
-        if (k >= 0 && static_cast<size_t>(k) < options.solids->size()) {
-          const SolidDistance wall = solid_distance((*options.solids)[static_cast<size_t>(k)], xi, options.time);
-          const double along = vec3::dot(d, wall.normal);
-          double projected[3];
-          for (int c = 0; c < 3; ++c) projected[c] = along * wall.normal[c];
-          tangential_part(projected, ni, beta);
-        }
-        break;
+    if (has_rim) {
+      const ImplicitSolid* solid = options.solids ? solid_of(*options.solids, boundary[b]) : nullptr;
+      if (solid) {
+        // Project x_B − x_i on B's solid's wall normal at x_i (see HeightCompensation::solids).
+        const SolidDistance wall = solid_distance(*solid, xi, options.time);
+        const double along = vec3::dot(to_b, wall.normal);
+        double projected[3];
+        for (int c = 0; c < 3; ++c) projected[c] = along * wall.normal[c];
+        tangential_part(projected, ni, beta);
+      } else {
+        tangential_part(to_b, ni, beta);
       }
     }
     const double beta_len = vec3::norm(beta);

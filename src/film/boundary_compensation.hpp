@@ -8,9 +8,9 @@
 // straight rim, so every neighbour j with P_i(x_j − x_i)·β < −|β|(|β| + δ) counts twice (δ =
 // HeightCompensation::secant_offset, Δx/2 in the solver):
 //     h_i = V_i W(0) + Σ_j c_ij V_j W(|r~_ij|),   c_ij = 2 beyond the secant, else 1.
-// Rim neighbours count once (they are the row the mirror reflects about; see
-// tests/film/test_boundary_compensation.cpp for the measurement that chose this over the
-// authors' exclusion of rim particles). Rim particles themselves get the plain eq. (11) sum.
+// Rim neighbours count once (they are the row the mirror reflects about; see the
+// StraightEdgeHeightWithinTwoPercent and CircularRimHeight tests of tests/film/test_film_boundaries.cpp, which
+// measure this against the authors' exclusion of rim particles). Rim particles themselves get the plain eq. (11) sum.
 // Fluid particles without rim neighbours get exactly compute_numerical_height's sum.
 #include <cstddef>
 

@@ -90,13 +90,14 @@ double quadric_trace(const std::vector<NeighborTerm>& terms, double H) {
 
 void compute_mean_curvature(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                             const double* h, const NeighborList& neighbors, const FilmNeighborRule& rule,
-                            double* two_kappa_c, const CurvatureOptions& options) {
+                            double* two_kappa_c, const CurvatureOptions& options, const double* boundary) {
   const double H = rule.support;
   const double r_floor = 1e-3 * H;
   std::vector<NeighborTerm> terms;
   for (size_t i = 0; i < n_owned; ++i) {
     const double* xi = &x[3 * i];
     const double* ni = &normal[3 * i];
+    const double area_i = half_volume[i] / h[i];
     double e1[3], e2[3];
     tangent_basis(ni, e1, e2);
     terms.clear();
@@ -112,7 +113,7 @@ void compute_mean_curvature(size_t n_owned, const double* x, const double* norma
       const double r = std::sqrt(t.xi1 * t.xi1 + t.xi2 * t.xi2);
       t.slope = -kernels::spiky2d_derivative(r, H);
       t.r = std::max(r, r_floor);
-      t.area = half_volume[j] / h[j];
+      t.area = (boundary && boundary[j] != 0.0) ? area_i : half_volume[j] / h[j];
       terms.push_back(t);
     }
     double value = 0.0;

@@ -46,9 +46,13 @@ struct CurvatureOptions {
 // an unbounded weight (the Spiky slope stays finite at r~ = 0); on a smooth surface such a pair
 // has z_j ~ 1e-6 H² κ, so the floor changes nothing else. Particles without film neighbours get 0.
 // Reads x, normal, V and h of owned particles and ghosts; visits neighbours in list order.
+// With `boundary` (0 fluid, != 0 rim; given when solids exist, null = every particle is fluid) a
+// rim neighbour's area A_j is replaced by A_i, as in the other operators near walls: a rim
+// particle's own h is that of a half neighbourhood, so its V/h would double its weight.
 void compute_mean_curvature(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                             const double* h, const NeighborList& neighbors, const FilmNeighborRule& rule,
-                            double* two_kappa_c, const CurvatureOptions& options = {});
+                            double* two_kappa_c, const CurvatureOptions& options = {},
+                            const double* boundary = nullptr);
 
 // "fit", "normalised" or "paper" (deck values); anything else throws tfsph::Error.
 CurvatureScheme parse_curvature_scheme(const char* name);

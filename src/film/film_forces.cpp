@@ -35,15 +35,18 @@ void add_tangential_forces(const FilmForceInput& in, unsigned terms, double* acc
       const bool rim_j = walls && in.boundary[j] != 0.0;
       const double area_j = rim_j ? area_i : V[j] / h[j];
       const double h_pair = rim_j ? h[i] : 0.5 * (h[i] + h[j]);
-      if (pressure && difference_pressure) {
-        if (!rim_j) {
+      // With solids, rim neighbours stay out of the pressure sum in either form: their p comes
+      // from a half neighbourhood's h, and a rim takes no force to balance the pair.
+      if (pressure && !rim_j) {
+        if (difference_pressure) {
           const double c = V[i] * area_j * (in.pressure[j] - in.pressure[i]);
           for (int k = 0; k < 3; ++k) f_pressure[k] -= c * grad[k];
+        } else {
+          // Symmetric in (i, j) operation by operation: the pair forces cancel exactly between
+          // two particles that both use this form (not across the near-wall difference form).
+          const double c = (V[i] * V[j]) * h_pair * (qi + in.pressure[j] / (h[j] * h[j]));
+          for (int k = 0; k < 3; ++k) f_pressure[k] -= c * grad[k];
         }
-      } else if (pressure) {
-        // Symmetric in (i, j) operation by operation, so the pair forces cancel exactly.
-        const double c = (V[i] * V[j]) * h_pair * (qi + in.pressure[j] / (h[j] * h[j]));
-        for (int k = 0; k < 3; ++k) f_pressure[k] -= c * grad[k];
       }
       if (marangoni) {
         const double c = area_j * (in.gamma[j] - in.gamma[i]);

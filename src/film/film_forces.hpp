@@ -40,7 +40,8 @@ struct FilmForceInput {
   //  * a fluid particle with wall_distance[i] < near_wall_distance takes the pressure force in
   //    the difference form over its fluid neighbours, f_i = −V_i Σ_{j fluid} A_j (p_j − p_i) ∇W_ij
   //    (zero for a uniform p however the neighbourhood is cut; the symmetric form would push it
-  //    into the wall), unless near_wall_difference is false;
+  //    into the wall), unless near_wall_difference is false; rim neighbours are left out of the
+  //    pressure sum in both forms;
   //  * in the Marangoni (difference) and viscous (Laplacian) sums a rim neighbour's area A_j
   //    (and h_j in h̄_ij) is replaced by i's, since a rim particle's own h is that of a half disk.
   const double* boundary = nullptr;       // 0 fluid, != 0 rim (film_fields.hpp)

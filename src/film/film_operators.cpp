@@ -98,12 +98,17 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
 
 void surface_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                        const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
-                       double* laplacian) {
+                       double* laplacian, const double* skip) {
   const double H = rule.support;
   for (size_t i = 0; i < n_owned; ++i) {
     double sum = 0.0;
     FilmPair pair;
+    if (skip && skip[i] != 0.0) {
+      laplacian[i] = 0.0;
+      continue;
+    }
     for (std::uint32_t j : neighbors.of(i)) {
+      if (skip && skip[j] != 0.0) continue;
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
       sum += half_volume[j] / h[j] * (f[j] - f[i]) * laplacian_weight(pair.rt_len, H);
     }

@@ -86,9 +86,11 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
                         const FilmNeighborRule& rule, double* divergence, const double* boundary = nullptr);
 
 // Surface Laplacian of eq. (13): (∇²_s f)_i = Σ_j A_j (f_j − f_i) 2|∇_s W_ij|/|r~_ij|.
+// Optional skip mask (owned and ghosts; null = none): particles with skip != 0 get 0 and are left
+// out of the others' sums.
 void surface_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                        const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
-                       double* laplacian);
+                       double* laplacian, const double* skip = nullptr);
 
 // max_i Σ_j A_j 2|∇_s W_ij|/|r~_ij| over owned particles: bounds the spectrum of the discrete
 // Laplacian (Gershgorin: |λ| <= 2 × this), for the explicit time-step limits. 0 when empty.

@@ -58,6 +58,14 @@ FilmParams film_params_from_deck(const Deck& deck) {
   p.reseeding.probability = deck.real("film.reseeding.probability");
   p.reseeding.perturbation = deck.real("film.reseeding.perturbation");
   p.reseeding.interval = deck.real("film.reseeding.interval");
+  // The two reseeding rules of validate_film_params, here with the deck position of the key.
+  if (p.reseeding.enabled && p.solids.empty())
+    fail(deck.origin("film.reseeding.enabled") +
+         ": film.reseeding.enabled is true but 'boundaries' is empty; reseeding fills gaps at the rims of solids");
+  if (p.reseeding.enabled && !(p.reseeding.threshold > p.boundary.wall_margin + 0.5))
+    fail(deck.origin("film.reseeding.threshold") + ": film.reseeding.threshold (" +
+         std::to_string(p.reseeding.threshold) + " spacings) must exceed film.boundary.wall_margin + 0.5 (" +
+         std::to_string(p.boundary.wall_margin + 0.5) + " spacings) when reseeding is on");
   validate_film_params(p);
   return p;
 }
@@ -122,6 +130,13 @@ void validate_film_params(const FilmParams& p) {
   require(r.probability >= 0 && r.probability <= 1, "film.reseeding.probability must be in [0, 1]");
   require(std::isfinite(r.perturbation) && r.perturbation >= 0, "film.reseeding.perturbation must be >= 0 (spacings)");
   require(std::isfinite(r.interval) && r.interval >= 0, "film.reseeding.interval must be >= 0 (s)");
+  // A child sits at least wall_margin from the wall (pushed out to it; the velocity correction
+  // keeps it there), so its own gap is >= wall_margin: without half a spacing between the two, a
+  // fresh child can itself count as a gap, and reseeding runs away (a child per rim every step).
+  require(!r.enabled || !p.solids.empty(),
+          "film.reseeding.enabled needs solids ('boundaries'): reseeding fills gaps at their rims");
+  require(!r.enabled || r.threshold > b.wall_margin + 0.5,
+          "film.reseeding.threshold must exceed film.boundary.wall_margin + 0.5 (spacings) when reseeding is on");
 }
 
 }  // namespace tfsph

@@ -22,6 +22,7 @@
 #include "film/reseeding.hpp"
 #include "film/transport.hpp"
 #include "geometry/vec3.hpp"
+#include "particles/particle_ids.hpp"
 
 namespace tfsph {
 
@@ -50,6 +51,7 @@ void FilmSolver::restore(StepContext& context, double spacing, std::vector<Bubbl
     fail("film restart: film.closed_bubble is true but the checkpoint holds no bubble gas state");
   spacing_ = spacing;
   bubbles_ = std::move(bubbles);
+  check_collective(context.comm(), rim_marker_problem(context.particles(kFilm)));
   run_pass(context, Pass{"FilmHeight", kFilm, height_reads(), {fields_.h}, [this](StepContext& c) { run_height(c); }});
 }
 
@@ -88,6 +90,9 @@ void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
   auto reseeded_volume = state.scalars.find("film.reseeded_volume");
   reseeded_particles_ = reseeded != state.scalars.end() ? reseeded->second : 0.0;
   auto saved_time = state.scalars.find("film.time");
+  if (has_walls() && saved_time == state.scalars.end())
+    fail("film restart: the deck has 'boundaries' but the checkpoint has no 'film.time' (the time of the solids' "
+         "positions); it was written by a run without solids");
   time_ = saved_time != state.scalars.end() ? saved_time->second : 0.0;
   reseeded_volume_ = reseeded_volume != state.scalars.end() ? reseeded_volume->second : 0.0;
   restore(context, spacing->second, std::move(bubbles));
@@ -201,16 +206,12 @@ void FilmSolver::setup(StepContext& context, const FilmSetupOptions& options) {
         problem = particle_name(ps, i) + " has mass " + std::to_string(m[i]) + " kg; it must be > 0";
       surfactant[i] += params_.initial_surfactant;
     }
-    // Rim markers: with solids, boundary = k + 1 must name solid k.
-    const double* boundary = ps.data(fields_.boundary);
-    const double solids = static_cast<double>(params_.solids.size());
-    for (size_t i = 0; i < n && problem.empty(); ++i) {
-      const double b = boundary[i];
-      if (!(b >= 0.0 && b == std::floor(b)) || (solids > 0.0 && b > solids))
-        problem = particle_name(ps, i) + " has boundary " + std::to_string(b) +
-                  "; it must be 0 (fluid) or k + 1 for a solid k of the " + std::to_string(params_.solids.size()) +
-                  " in 'boundaries'";
-    }
+    // A fresh film's ids are of the "initial film" kind (particles/particle_ids.hpp), so they
+    // cannot meet the ids of bulk or reseeded particles.
+    for (size_t i = 0; i < n && problem.empty(); ++i)
+      if (particle_ids::kind_of(ps.ids()[i]) != particle_ids::kInitialFilmKind)
+        problem = particle_name(ps, i) + ": a scene's film ids must be < 2^62 (bits 63..62 are the id kind)";
+    if (problem.empty()) problem = rim_marker_problem(ps);
   }
   check_collective(context.comm(), problem);
 
@@ -228,12 +229,8 @@ void FilmSolver::setup(StepContext& context, const FilmSetupOptions& options) {
 
   if (has_walls()) {
     // Rim particles move with their solid from the first step on (the divergence reads u).
-    double* u = ps.data(fields_.velocity);
-    const double* boundary = ps.data(fields_.boundary);
-    for (size_t i = 0; i < n; ++i)
-      if (boundary[i] != 0.0)
-        for (int k = 0; k < 3; ++k)
-          u[3 * i + k] = params_.solids[static_cast<size_t>(boundary[i]) - 1].velocity[static_cast<size_t>(k)];
+    set_rim_velocities(n, ps.data(fields_.boundary), ps.data(fields_.velocity));
+    context.mark_written(kFilm, std::span<const FieldId>(&fields_.velocity, 1));
   }
   orient_initial_normals(context, options);
   const FieldId frame_reads[] = {fields_.position, fields_.normal};
@@ -326,14 +323,17 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
   const FilmFields& f = fields_;
   std::vector<Pass> passes;
   std::vector<FieldId> preliminary_reads = {f.position, f.velocity, f.normal, f.half_volume, f.h};
-  if (has_walls()) preliminary_reads.push_back(f.boundary);  // κ_h skips rim neighbours
+  if (has_walls()) preliminary_reads.push_back(f.boundary);  // rim neighbours in ∇_s·u, κ_h, κ_c
   passes.push_back({"FilmPreliminaries", kFilm, preliminary_reads,
                     {f.gamma, f.divergence, f.kappa_h, f.two_kappa_c, f.pressure},
                     [this, time](StepContext& c) { run_preliminaries(c, time); }});
   passes.push_back({"FilmAdvectedHeight", kFilm, {}, {f.h_adv}, [this, dt](StepContext& c) { run_advected_height(c, dt); }});
-  if (params_.surfactant_diffusivity > 0.0 || params_.vorticity_diffusivity > 0.0)
-    passes.push_back({"FilmDiffusion", kFilm, {f.position, f.normal, f.half_volume, f.h, f.surfactant, f.vorticity},
-                      {f.surfactant, f.vorticity}, [this, dt](StepContext& c) { run_diffusion(c, dt); }});
+  if (params_.surfactant_diffusivity > 0.0 || params_.vorticity_diffusivity > 0.0) {
+    std::vector<FieldId> diffusion_reads = {f.position, f.normal, f.half_volume, f.h, f.surfactant, f.vorticity};
+    if (has_walls()) diffusion_reads.push_back(f.boundary);  // rims are frozen and skipped
+    passes.push_back({"FilmDiffusion", kFilm, diffusion_reads, {f.surfactant, f.vorticity},
+                      [this, dt](StepContext& c) { run_diffusion(c, dt); }});
+  }
   if (!bubbles_.empty())
     passes.push_back({"FilmBubbleGas", kFilm, {}, {}, [this](StepContext& c) { run_bubble_gas(c); }});
   std::vector<FieldId> force_reads;
@@ -365,16 +365,49 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
 void FilmSolver::advance(StepContext& context, double dt, double time, std::uint64_t step) {
   if (!(dt > 0.0 && std::isfinite(dt))) fail("film step " + std::to_string(step) + ": time step " + std::to_string(dt) + " s must be > 0");
   time_ = time + dt;  // the time of the positions FilmHeight (and FilmReseed) see
+  wall_phi_valid_ = false;  // the positions of the last step are gone
   for (const Pass& pass : step_passes(dt, time, step)) run_pass(context, pass);
 }
 
-std::vector<double> FilmSolver::wall_distances(StepContext& context, double time) {
+std::string FilmSolver::rim_marker_problem(const ParticleSet& ps) const {
+  // With solids, boundary = k + 1 must name solid k (solid_of); without, any whole number >= 0
+  // (a fixed band). With reseeding on, every rim id must fit the reseeded-id scheme, checked here
+  // rather than at the first reseed.
+  const size_t n = ps.n_owned();
+  const double* boundary = ps.data(fields_.boundary);
+  for (size_t i = 0; i < n; ++i) {
+    const double b = boundary[i];
+    if (!(b >= 0.0 && b == std::floor(b)) || (has_walls() && b != 0.0 && !solid_of(params_.solids, b)))
+      return particle_name(ps, i) + " has boundary " + std::to_string(b) +
+             "; it must be 0 (fluid) or k + 1 for a solid k of the " + std::to_string(params_.solids.size()) +
+             " in 'boundaries'";
+    if (params_.reseeding.enabled && b != 0.0 && ps.ids()[i] >= particle_ids::kReseedRimLimit)
+      return particle_name(ps, i) + " is a rim particle with film.reseeding.enabled, but rim ids must be < " +
+             std::to_string(particle_ids::kReseedRimLimit) + " for the reseeded ids (particles/particle_ids.hpp)";
+  }
+  return {};
+}
+
+void FilmSolver::set_rim_velocities(size_t n, const double* boundary, double* u) const {
+  for (size_t i = 0; i < n; ++i) {
+    const ImplicitSolid* solid = solid_of(params_.solids, boundary[i]);
+    if (!solid) continue;
+    for (int k = 0; k < 3; ++k) u[3 * i + k] = solid->velocity[static_cast<size_t>(k)];
+  }
+}
+
+const std::vector<double>& FilmSolver::wall_distances_at(StepContext& context, double time, bool refresh) {
+  // Once per step: FilmPreliminaries computes φ (refresh) at the step's start positions and
+  // FilmForces, which sees the same positions, reuses it.
   ParticleSet& ps = context.particles(kFilm);
   const size_t n = ps.n_owned();
-  const double* x = ps.data(fields_.position);
-  std::vector<double> phi(n);
-  for (size_t i = 0; i < n; ++i) phi[i] = nearest_solid(params_.solids, &x[3 * i], time).phi;
-  return phi;
+  if (refresh || !(wall_phi_valid_ && wall_phi_.size() == n && wall_phi_time_ == time)) {
+    wall_phi_.resize(n);
+    wall_distances(params_.solids, n, ps.data(fields_.position), time, wall_phi_.data());
+    wall_phi_time_ = time;
+    wall_phi_valid_ = true;
+  }
+  return wall_phi_;
 }
 
 void FilmSolver::run_preliminaries(StepContext& context, double time) {
@@ -389,22 +422,20 @@ void FilmSolver::run_preliminaries(StepContext& context, double time) {
   double* gamma = ps.data(fields_.gamma);
   double* divergence = ps.data(fields_.divergence);
   double* kappa_h = ps.data(fields_.kappa_h);
+  // With solids, the operators treat rim neighbours specially (null: every particle is fluid).
+  const double* rims = has_walls() ? ps.data(fields_.boundary) : nullptr;
   compute_surface_tension(n, ps.data(fields_.surfactant), params_.gamma0, params_.gamma_a, gamma);
   {
     ScopedEvent event("FilmDivergence");
-    surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence,
-                       has_walls() ? ps.data(fields_.boundary) : nullptr);
+    surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, rims);
   }
   {
     ScopedEvent event("FilmKappaH");
-    if (has_walls())
-      compute_kappa_h_without_rims(n, x, normal, V, h, ps.data(fields_.boundary), nl, rule, kappa_h);
-    else
-      compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h);
+    compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h, rims);
   }
   {
     ScopedEvent event("FilmCurvature");
-    compute_mean_curvature(n, x, normal, V, h, nl, rule, ps.data(fields_.two_kappa_c));
+    compute_mean_curvature(n, x, normal, V, h, nl, rule, ps.data(fields_.two_kappa_c), {}, rims);
   }
   if (!has_walls()) {
     compute_pressure(n, h, gamma, kappa_h, divergence, pressure_coefficients(params_), ps.data(fields_.pressure));
@@ -413,7 +444,7 @@ void FilmSolver::run_preliminaries(StepContext& context, double time) {
   // Within 2Δx of a wall (and on rim particles) the κ_h and divergence pressures are cut, as the
   // authors do (reference-code.md §1.12): their one-sided sums there are noise, not physics.
   std::vector<double> kappa_cut(kappa_h, kappa_h + n), divergence_cut(divergence, divergence + n);
-  const std::vector<double> phi = wall_distances(context, time);
+  const std::vector<double>& phi = wall_distances_at(context, time, true);
   const double* boundary = ps.data(fields_.boundary);
   for (size_t i = 0; i < n; ++i)
     if (boundary[i] != 0.0 || phi[i] < 2.0 * spacing_) kappa_cut[i] = divergence_cut[i] = 0.0;
@@ -450,7 +481,8 @@ void FilmSolver::run_diffusion(StepContext& context, double dt) {
   for (size_t t = 0; t < targets.size(); ++t)
     diffused.push_back({ps.data(targets[t].field), targets[t].diffusivity, updated[t].data()});
   diffuse_fields(n, ps.data(fields_.position), ps.data(fields_.normal), ps.data(fields_.half_volume), ps.data(fields_.h),
-                 context.neighbors(kFilm), neighbor_rule(), dt, diffused);
+                 context.neighbors(kFilm), neighbor_rule(), dt, diffused,
+                 has_walls() ? ps.data(fields_.boundary) : nullptr);
   // Owned neighbours read the old values above, so the new ones go in only now.
   for (size_t t = 0; t < targets.size(); ++t) std::copy(updated[t].begin(), updated[t].end(), ps.data(targets[t].field));
 }
@@ -496,11 +528,9 @@ void FilmSolver::run_forces(StepContext& context, double time) {
     in.rule = neighbor_rule();
     in.viscosity = params_.viscosity;
     in.vorticity_confinement = params_.vorticity_confinement;
-    std::vector<double> phi;
     if (has_walls()) {
-      phi = wall_distances(context, time);
       in.boundary = ps.data(fields_.boundary);
-      in.wall_distance = phi.data();
+      in.wall_distance = wall_distances_at(context, time, false).data();
       in.near_wall_distance = params_.boundary.near_wall_distance * support_radius();
       in.near_wall_difference = params_.boundary.near_wall_difference;
     }
@@ -531,12 +561,7 @@ void FilmSolver::run_integrate(StepContext& context, double dt, double time) {
     // §7.4: no fluid particle enters a wall (φ at the new time, margin wall_margin·Δx).
     if (params_.boundary.velocity_correction)
       correct_wall_velocities(params_.solids, n, x, boundary, time + dt, dt, params_.boundary.wall_margin * spacing_, u);
-    // Rim particles move rigidly with their solid.
-    for (size_t i = 0; i < n; ++i) {
-      if (boundary[i] == 0.0) continue;
-      const std::array<double, 3>& v = params_.solids[static_cast<size_t>(boundary[i]) - 1].velocity;
-      for (int k = 0; k < 3; ++k) u[3 * i + k] = v[static_cast<size_t>(k)];
-    }
+    set_rim_velocities(n, boundary, u);  // rim particles move rigidly with their solid
   }
   check_film_speeds(context.comm(), n, ps.ids().data(), x, u, params_.max_speed);
   for (size_t i = 0; i < n; ++i) {

@@ -10,15 +10,16 @@
 //   loop: dt = min(solver.stable_dt(context), frame remainder); solver.advance(context, dt, t, step);
 //
 // One step (decisions: Algorithm 1 → ĥ, Γ updates → forces → velocity → position → frames → h):
-//   FilmPreliminaries  reads x u n V h        writes γ, ∇_s·u_s, κ_h, 2κ_c, p     (Alg. 1)
+// ("b" = the boundary field, read only when solids exist; "bubble" = the bubble index.)
+//   FilmPreliminaries  reads x u n V h (b)    writes γ, ∇_s·u_s, κ_h, 2κ_c, p     (Alg. 1)
 //   FilmAdvectedHeight (local + global sum)   writes ĥ                            (Alg. 3 l. 3)
-//   FilmDiffusion      reads x n V h Γ ζ      writes Γ, ζ                         (Alg. 3 l. 4)
-//   FilmBubbleGas      (local + global sums)  per-bubble V_b, p_b                 (§7.2)
-//   FilmForces         reads x n u V h p γ ζ  writes a                            (Alg. 2)
+//   FilmDiffusion      reads x n V h Γ ζ (b)  writes Γ, ζ                         (Alg. 3 l. 4)
+//   FilmBubbleGas      owned x n V h Γ bubble, global sums: per-bubble V_b, p_b  (§7.2)
+//   FilmForces         reads x n u V h p γ ζ (b)  writes a                        (Alg. 2)
 //   FilmIntegrate      (local, speed check)   writes u, x                         (Alg. 3 l. 6–7)
 //   FilmFrames         reads x n              writes n                            (Alg. 3 l. 8)
-//   FilmHeight         reads x n V            writes h                            (Alg. 3 l. 9)
-//   FilmReseed         reads x n u m V ĥ Γ ζ  adds particles at rims            (§7.3, optional)
+//   FilmHeight         reads x n V (b)        writes h                            (Alg. 3 l. 9)
+//   FilmReseed         reads x n b u m V ĥ Γ ζ bubble  adds particles at rims  (§7.3, optional)
 //                      then, if any were added, FilmFrames and FilmHeight again
 //
 // Boundaries (§7.4; docs/architecture.md "Boundaries and reseeding"). The scene marks rim
@@ -31,14 +32,18 @@
 // pressures are cut within 2Δx of a wall, and fluid particles within film.boundary.
 // near_wall_distance·H of a wall take the difference-form pressure gradient (film_forces.hpp).
 // Without solids (every existing deck) none of this runs: a rim (boundary != 0) is a fixed band.
-// Reseeded particles get ids (1<<63) | (step<<28) | rim_id (film/reseeding.hpp).
+// Reseeded particles get ids (1<<63) | (step<<28) | rim_id (film/reseeding.hpp), kind 10 of
+// particles/particle_ids.hpp; with reseeding on, setup and restart check every rim id < 2^28.
 // The compensation and the reseeding assume ONE row of rim particles, spaced about Δx, on the
 // solid's centre line (the wire's axis, or on the plane): the clone stamp mirrors about that row,
 // and every rim particle with a fluid neighbour may reseed. With a band of several rim rows set
 // film.boundary.compensation = false (the band then fills the neighbourhoods itself) and keep
-// reseeding off, or inner rows would reseed too.
+// reseeding off, or inner rows would reseed too. NOT CHECKED: the solver cannot tell a band from
+// one row cheaply (outer rows also have fluid within H), so a scene with several rim rows
+// (e.g. scene.rim_rows > 1) must set these itself. Reseeding needs solids, checked on reading.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/physics.hpp"
@@ -99,16 +104,16 @@ class FilmSolver {
   // bubbles are oriented outward and open films towards options.open_side), h, ĥ = h where the
   // scene left ĥ = 0, seeds the vortices and fixes the gas constants.
   void setup(StepContext& context, const FilmSetupOptions& options);
-  // Restart instead of setup (collective): the particles' checkpointed fields are in place;
-  // recompute what the first step reads that is not checkpointed (h). Continues bitwise as the
-  // uninterrupted run would.
-  void restore(StepContext& context, double spacing, std::vector<BubbleGas> bubbles);
   // The solver's state outside the particle fields, for checkpoints: scalars "film.spacing",
   // arrays "film.bubble_gas_constant" and "film.bubble_ambient_pressure" (one per bubble), and
   // with reseeding on "film.reseeded_particles" and "film.reseeded_volume" (cumulative), and with
   // solids "film.time" (the time of the positions, where the moving solids are).
   void save_state(PhysicsState& state) const;
-  void load_state(StepContext& context, const PhysicsState& state);  // restore() from saved state
+  // Restart instead of setup (collective): the particles' checkpointed fields are in place; takes
+  // the solver state saved by save_state, checks the rim markers against the solids (as setup
+  // does) and recomputes what the first step reads that is not checkpointed (h). Continues
+  // bitwise as the uninterrupted run would. With solids, "film.time" must be in the state.
+  void load_state(StepContext& context, const PhysicsState& state);
 
   // Diagnostics as CSV columns (names with units) and the matching row; the bubble columns are
   // known only after setup() or restore(). With reseeding on, two more: reseeded_particles and
@@ -143,7 +148,13 @@ class FilmSolver {
   void run_forces(StepContext& context, double time);
   void run_integrate(StepContext& context, double dt, double time);
   void run_reseed(StepContext& context, double time, std::uint64_t step);
-  std::vector<double> wall_distances(StepContext& context, double time);
+  void restore(StepContext& context, double spacing, std::vector<BubbleGas> bubbles);
+  // φ of the nearest solid for the owned particles at `time`, computed once per step (refresh:
+  // recompute; else reuse this step's values when they are for the same particles and time).
+  const std::vector<double>& wall_distances_at(StepContext& context, double time, bool refresh);
+  // Empty, or why a particle's boundary marker (or a rim id, with reseeding) is invalid.
+  std::string rim_marker_problem(const ParticleSet& ps) const;
+  void set_rim_velocities(size_t n, const double* boundary, double* u) const;
   bool has_walls() const { return !params_.solids.empty(); }
   // Fields FilmHeight reads from neighbours (boundary too when the compensation needs it).
   std::vector<FieldId> height_reads() const;
@@ -160,6 +171,9 @@ class FilmSolver {
   std::vector<BubbleGas> bubbles_;
   double reseeded_particles_ = 0.0, reseeded_volume_ = 0.0;  // cumulative, checkpointed
   double time_ = 0.0;  // time of the current positions (moving solids); checkpointed with walls
+  std::vector<double> wall_phi_;  // wall_distances_at's cache (owned particles)
+  double wall_phi_time_ = 0.0;
+  bool wall_phi_valid_ = false;
 };
 
 }  // namespace tfsph

@@ -6,27 +6,9 @@
 namespace tfsph {
 
 void compute_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
-                     const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h) {
-  surface_laplacian(n_owned, x, normal, half_volume, h, h, neighbors, rule, kappa_h);
+                     const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h, const double* skip) {
+  surface_laplacian(n_owned, x, normal, half_volume, h, h, neighbors, rule, kappa_h, skip);
   for (size_t i = 0; i < n_owned; ++i) kappa_h[i] *= 0.5;
-}
-
-void compute_kappa_h_without_rims(size_t n_owned, const double* x, const double* normal, const double* half_volume,
-                                  const double* h, const double* boundary, const NeighborList& neighbors,
-                                  const FilmNeighborRule& rule, double* kappa_h) {
-  const double H = rule.support;
-  for (size_t i = 0; i < n_owned; ++i) {
-    double sum = 0.0;
-    if (boundary[i] == 0.0) {
-      FilmPair pair;
-      for (std::uint32_t j : neighbors.of(i)) {
-        if (boundary[j] != 0.0) continue;
-        if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-        sum += half_volume[j] / h[j] * (h[j] - h[i]) * laplacian_weight(pair.rt_len, H);
-      }
-    }
-    kappa_h[i] = 0.5 * sum;
-  }
 }
 
 PressureCoefficients pressure_coefficients(const FilmParams& params) {

@@ -26,15 +26,12 @@ namespace tfsph {
 struct FilmParams;
 
 // κ_h = ½ ∇²_s h (paper §4), the sum of Algorithm 1 line 4 (which omits the ½) halved.
+// With `skip` (the boundary field when solids exist: 0 fluid, != 0 rim) a fluid i sums over
+// fluid neighbours only, since a rim particle's h is that of a half neighbourhood and would read
+// as a steep thickness drop; rim particles get 0 (surface_laplacian's skip mask).
 void compute_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
-                     const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h);
-
-// κ_h next to rims (solids present): for fluid i the sum runs over fluid neighbours only, since a
-// rim particle's h is that of a half neighbourhood and would read as a steep thickness drop;
-// rim particles get 0. boundary: 0 fluid, != 0 rim.
-void compute_kappa_h_without_rims(size_t n_owned, const double* x, const double* normal, const double* half_volume,
-                                  const double* h, const double* boundary, const NeighborList& neighbors,
-                                  const FilmNeighborRule& rule, double* kappa_h);
+                     const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h,
+                     const double* skip = nullptr);
 
 // Coefficients of eq. (20) in SI.
 struct PressureCoefficients {

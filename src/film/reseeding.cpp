@@ -5,36 +5,28 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "geometry/local_frame.hpp"
 #include "geometry/vec3.hpp"
+#include "particles/particle_ids.hpp"
 
 namespace tfsph {
 
 std::uint64_t reseed_id(std::uint64_t rim_id, std::uint64_t step) {
-  if (rim_id >= (std::uint64_t{1} << 28))
-    fail("reseeding: rim particle id " + std::to_string(rim_id) +
-         " does not fit the 28 bits of the reseeded-id scheme (rim ids must be < 268435456)");
-  if (step >= (std::uint64_t{1} << 35))
-    fail("reseeding: step " + std::to_string(step) + " does not fit the 35 bits of the reseeded-id scheme");
-  return (std::uint64_t{1} << 63) | (step << 28) | rim_id;
+  using namespace particle_ids;
+  if (rim_id >= kReseedRimLimit)
+    fail("reseeding: rim particle id " + std::to_string(rim_id) + " does not fit the " +
+         std::to_string(kReseedRimBits) + " bits of the reseeded-id scheme (rim ids must be < " +
+         std::to_string(kReseedRimLimit) + ")");
+  if (step >= kReseedStepLimit)
+    fail("reseeding: step " + std::to_string(step) + " does not fit the " + std::to_string(kReseedStepBits) +
+         " bits of the reseeded-id scheme");
+  return kReseededFilmKind | (step << kReseedRimBits) | rim_id;
 }
 
 bool is_reseeding_step(double time, double dt, double interval) {
   if (interval == 0.0) return true;
   return std::floor((time + dt) / interval) > std::floor(time / interval);
 }
-
-namespace {
-
-// A fixed unit tangent of n (the same rule everywhere, so the offset is a function of n only).
-void tangent_basis(const double* n, double t1[3], double t2[3]) {
-  const double e[3] = {std::fabs(n[0]) < 0.9 ? 1.0 : 0.0, std::fabs(n[0]) < 0.9 ? 0.0 : 1.0, 0.0};
-  const double c = vec3::dot(e, n);
-  for (int k = 0; k < 3; ++k) t1[k] = e[k] - c * n[k];
-  vec3::normalize(t1);
-  vec3::cross(n, t1, t2);
-}
-
-}  // namespace
 
 std::vector<ReseedChild> find_reseed_children(const ReseedInput& in) {
   std::vector<ReseedChild> children;
@@ -46,8 +38,7 @@ std::vector<ReseedChild> find_reseed_children(const ReseedInput& in) {
     if (in.boundary[i] == 0.0) continue;
     const double* xi = &in.x[3 * i];
     const double* ni = &in.normal[3 * i];
-    const long k = static_cast<long>(in.boundary[i]) - 1;
-    const ImplicitSolid* solid = (k >= 0 && static_cast<size_t>(k) < solids.size()) ? &solids[static_cast<size_t>(k)] : nullptr;
+    const ImplicitSolid* solid = solid_of(solids, in.boundary[i]);
     bool found = false;
     size_t nearest = 0;
     double best = 0.0;
@@ -76,7 +67,7 @@ std::vector<ReseedChild> find_reseed_children(const ReseedInput& in) {
     child.rim = i;
     child.parent = nearest;
     double t1[3], t2[3];
-    tangent_basis(&in.normal[3 * nearest], t1, t2);
+    tangent_basis(&in.normal[3 * nearest], t1, t2);  // geometry/local_frame.hpp: a function of n_j only
     const double s = in.settings.perturbation * in.spacing;
     const double a = s * (2.0 * random.uniform(rim_id, in.step, RandomStream::kReseeding, 1) - 1.0);
     const double b = s * (2.0 * random.uniform(rim_id, in.step, RandomStream::kReseeding, 2) - 1.0);

@@ -7,8 +7,8 @@
 // distance, ties to the lower id), skipping fluid within 0.05 Δx of a wall. The gap is φ_j
 // (distance of j to i's solid, when i has one) or else |x_i − x_j|. If gap > threshold·Δx, then
 // with probability p (uniform draw 0 of CounterRandom(seed) keyed (rim id, step, kReseeding)) a
-// particle k is added at (x_i + x_j)/2 + σ, σ = perturbation·Δx (ξ1 t1 + ξ2 t2) with ξ1, ξ2
-// uniform in [−1, 1) (draws 1 and 2) along a fixed tangent basis of n_j; if that point lies
+// particle k is added at (x_i + x_j)/2 + s, s = σΔx (ξ1 t1 + ξ2 t2), σ = film.reseeding.perturbation,
+// with ξ1, ξ2 uniform in [−1, 1) (draws 1 and 2) along tangent_basis(n_j) of geometry/local_frame.hpp; if that point lies
 // closer than `wall_margin` to i's solid it is moved out along the wall normal to the margin.
 // Its id is reseed_id(rim id, step): one child per rim particle and step, so ids are unique.
 #include <cstddef>
@@ -22,7 +22,8 @@
 
 namespace tfsph {
 
-// (1 << 63) | (step << 28) | rim_id. Throws tfsph::Error when rim_id >= 2^28 or step >= 2^35.
+// (1 << 63) | (step << 28) | rim_id, kind 10 of particles/particle_ids.hpp. Throws tfsph::Error
+// when rim_id >= 2^28 or step >= 2^34 (bits 63..62 hold the kind).
 std::uint64_t reseed_id(std::uint64_t rim_id, std::uint64_t step);
 
 // Whether the step [time, time + dt] reseeds: interval 0 = every step; otherwise when the step

@@ -14,14 +14,19 @@ void compute_surface_tension(size_t n_owned, const double* surfactant, double ga
 
 void diffuse_fields(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
                     const NeighborList& neighbors, const FilmNeighborRule& rule, double dt,
-                    std::span<const DiffusedField> fields) {
+                    std::span<const DiffusedField> fields, const double* boundary) {
   const double H = rule.support;
   std::vector<double> flux(fields.size());
   for (size_t i = 0; i < n_owned; ++i) {
     for (double& f : flux) f = 0.0;
+    if (boundary && boundary[i] != 0.0) {
+      for (const DiffusedField& field : fields) field.updated[i] = field.value[i];
+      continue;
+    }
     const double area_i = half_volume[i] / h[i];
     FilmPair pair;
     for (std::uint32_t j : neighbors.of(i)) {
+      if (boundary && boundary[j] != 0.0) continue;
       const double* xj = &x[3 * j];
       const double* nj = &normal[3 * j];
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], xj, nj, pair)) continue;

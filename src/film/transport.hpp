@@ -27,9 +27,12 @@ struct DiffusedField {
 // a curved film, so the total drifts. Here each pair flux is antisymmetric bit for bit (the film
 // neighbour rule is symmetric), and the values equal Alg. 3's on a flat film. Every field shares
 // one pass over the pair geometry. Stable while dt·D·max_i Σ_j A_j L̄_ij <= 1 (film_stable_dt).
+// With `boundary` (0 fluid, != 0 rim; given when solids exist, null = all fluid) rim particles
+// keep their values and take no part in the fluid's fluxes: nothing diffuses into a solid, and
+// a rim's doubled V/h never enters a weight. Σ A_i c_i over the fluid is then conserved.
 void diffuse_fields(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
                     const NeighborList& neighbors, const FilmNeighborRule& rule, double dt,
-                    std::span<const DiffusedField> fields);
+                    std::span<const DiffusedField> fields, const double* boundary = nullptr);
 
 // Compact profile of one seeded vortex at distance d from its centre: ½(1 + cos(π d/radius))
 // inside the radius, 0 outside (the authors' cosine ring reaches the whole surface,

@@ -15,3 +15,7 @@ add_test(NAME app_restart_ranks_bubble
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py ranks ${CMAKE_CURRENT_BINARY_DIR}/restart_bubble oscillating_bubble)
 set_tests_properties(app_restart_ranks_bubble PROPERTIES TIMEOUT 600 PROCESSORS 2
   ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
+add_test(NAME app_restart_ranks_rim
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.py ranks ${CMAKE_CURRENT_BINARY_DIR}/restart_rim rim_reseed)
+set_tests_properties(app_restart_ranks_rim PROPERTIES TIMEOUT 600 PROCESSORS 2
+  ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")

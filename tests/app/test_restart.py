@@ -7,7 +7,9 @@
 - a corrupted, truncated or foreign checkpoint is refused with a clear message.
 
     /usr/bin/python3 tests/app/test_restart.py SCENARIO WORKDIR [DECK]
-SCENARIO: ranks | signals | refusals; DECK: kinematic (default) or oscillating_bubble.
+SCENARIO: ranks | signals | refusals; DECK: kinematic (default), oscillating_bubble, or rim_reseed (a
+small rim_disk deck written here: a circular rim moving at 0.3 m/s with reseeding every step; the
+ranks scenario then also checks that particles were reseeded both before and after the restart).
 """
 import glob
 import os
@@ -26,9 +28,26 @@ os.makedirs(work)
 t = Checks()
 deck_name = sys.argv[3] if len(sys.argv) > 3 else "kinematic"
 deck = os.path.join(SOURCE_DIR, "input", deck_name + ".yaml")
+RIM_DECK = """schema_version: 1
+run: {end_time: 0.05, frame_interval: 0.05, seed: 7}
+scene: {type: rim_disk, radius: 0.05, center: [0, 0, 0], axis: [0, 0, 1], edge_direction: [1, 0, 0], spacing: 0.005}
+boundaries:
+  - {type: circular_rim, center: [0, 0, 0], axis: [0, 0, 1], radius: 0.05, wire_radius: 0.001, velocity: [0.3, 0, 0]}
+film:
+  viscosity: 0.02
+  gamma0: 1.0e-5
+  gamma_a: 0.0
+  reseeding: {enabled: true, interval: 0.0}
+"""
+if deck_name == "rim_reseed":
+    deck = os.path.join(work, "rim_reseed.yaml")
+    with open(deck, "w") as f:
+        f.write(RIM_DECK)
 digest_tool = os.path.join(SOURCE_DIR, "tools", "state_digest.py")
 if deck_name == "kinematic":
     base = ["-set", "scene.film_particles=1500", "-set", "scene.bulk_particles=1500", "-set", "run.end_time=0.4"]
+elif deck_name == "rim_reseed":  # 35 steps of 364 + reseeded particles
+    base = []
 else:  # the oscillating bubble, small: 60 steps with impulses, vortices and the gas pressure
     base = ["-set", "scene.film_particles=2000", "-set", "run.end_time=0.4", "-set", "run.frame_interval=0.1"]
 base += ["-set", "checkpoint.step_interval=13", "-set", "checkpoint.keep=10"]
@@ -37,6 +56,12 @@ base += ["-set", "checkpoint.step_interval=13", "-set", "checkpoint.keep=10"]
 def digest(path):
     out = subprocess.run(["/usr/bin/python3", digest_tool, path], capture_output=True, text=True)
     return out.stdout.split()[0] if out.returncode == 0 and out.stdout else f"unreadable: {out.stderr}"
+
+
+def reseeded(path):
+    import h5py  # noqa: E402
+    with h5py.File(path, "r") as f:
+        return f["meta/extra_scalars"].attrs.get("film.reseeded_particles", -1.0)
 
 
 def final_checkpoint(outdir):
@@ -69,6 +94,11 @@ if scenario == "ranks":
         got = digest(final)
         t.check(got == ref_digest, f"restart {first}->{second}: state bitwise equal to the uninterrupted run",
                 f"{got} vs {ref_digest}")
+        if deck_name == "rim_reseed":
+            before, after = reseeded(mid), reseeded(final)
+            t.check(0 < before < after == reseeded(ref_final),
+                    f"restart {first}->{second}: reseeding before and after the restart step ({before} then {after}), "
+                    f"counter as uninterrupted ({reseeded(ref_final)})")
     # The same run at 2 and 3 ranks ends bitwise equal too.
     for np in (2, 3):
         other = reference(np, f"ref{np}")

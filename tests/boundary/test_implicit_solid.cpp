@@ -187,8 +187,8 @@ void expect_deck_error(const std::string& entry, const std::string& words) {
 
 TEST(SolidsFromDeck, BadInput) {
   expect_deck_error("{type: square_frame, axis: [0, 0, 1], edge_direction: [1, 0, 1]}", "perpendicular");
-  expect_deck_error("{type: circular_rim, axis: [0, 0, 0]}", "axis");
-  expect_deck_error("{type: circular_rim, radius: 0.1, wire_radius: 0.2}", "wire_radius");
+  expect_deck_error("{type: circular_rim, axis: [0, 0, 0]}", "boundaries[0].axis");
+  expect_deck_error("{type: circular_rim, radius: 0.1, wire_radius: 0.2}", "boundaries[0].wire_radius");
   expect_deck_error("{type: cone}", "type");
   expect_deck_error("{center: [0, 0, 0]}", "type");
 }

@@ -42,14 +42,25 @@ TEST(VelocityCorrection, AFastParticleStopsAtTheMargin) {
   const double x[3] = {0.0, 0.0, 2e-3};
   double u[3] = {0.0, 0.0, -5.0};  // would end 3 mm inside
   EXPECT_TRUE(correct_wall_velocity({floor_plane()}, x, kDt, kDt, kMargin, u));
+  // Exact up to the round-off of (margin − φ)/dt·dt + x on millimetre values (ulp ≈ 2e-19 m).
   EXPECT_NEAR(x[2] + u[2] * kDt, kMargin, 1e-15);
+}
+
+TEST(VelocityCorrection, ANonFinitePositionIsLeftAlone) {
+  const double x[3] = {0.0, 0.0, std::nan("")};
+  double u[3] = {0.0, 0.0, -5.0};
+  EXPECT_FALSE(correct_wall_velocity({floor_plane()}, x, kDt, kDt, kMargin, u));
+  EXPECT_EQ(u[2], -5.0);
+  const double inf[3] = {0.0, 0.0, -INFINITY};
+  EXPECT_FALSE(correct_wall_velocity({floor_plane()}, inf, kDt, kDt, kMargin, u));
+  EXPECT_EQ(u[2], -5.0);
 }
 
 TEST(VelocityCorrection, AParticleInsideIsPushedOut) {
   const double x[3] = {0.0, 0.0, -1e-3};
   double u[3] = {0.0, 0.0, 0.0};
   EXPECT_TRUE(correct_wall_velocity({floor_plane()}, x, kDt, kDt, kMargin, u));
-  EXPECT_NEAR(x[2] + u[2] * kDt, kMargin, 1e-15);
+  EXPECT_NEAR(x[2] + u[2] * kDt, kMargin, 1e-15);  // round-off only, as above
 }
 
 TEST(VelocityCorrection, RelativeToAMovingWall) {

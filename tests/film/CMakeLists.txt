@@ -31,7 +31,7 @@ add_executable(test_film_boundaries test_film_boundaries.cpp ${PROJECT_SOURCE_DI
 target_link_libraries(test_film_boundaries PRIVATE film_test_support tfsph_boundary GTest::gtest)
 foreach(case StraightEdgeHeightWithinTwoPercent CircularRimHeight FilmAtRestInARimStaysAtRest
              DiskUnderGravityInARimWithReseeding ReseedIdsAndSchedule ReseedChildrenAreUnbiasedAndKeyed
-             RestartWithReseedingIsBitwise)
+             RestartWithReseedingIsBitwise ReseedingInputIsChecked CurvatureAndDiffusionTreatRimNeighbours)
   add_test(NAME test_film_boundaries.${case}
     COMMAND ${MPIEXEC_EXECUTABLE} ${TFSPH_MPIEXEC_FLAGS} -n 1 $<TARGET_FILE:test_film_boundaries>
             --gtest_filter=FilmBoundaries.${case})

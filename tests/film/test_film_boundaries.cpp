@@ -12,10 +12,14 @@
 #include <limits>
 #include <map>
 
+#include "config/deck.hpp"
 #include "core/error.hpp"
 #include "film/boundary_compensation.hpp"
+#include "film/curvature.hpp"
 #include "film/height.hpp"
 #include "film/reseeding.hpp"
+#include "film/transport.hpp"
+#include "particles/particle_ids.hpp"
 #include "geometry/vec3.hpp"
 #include "neighbors/cell_list.hpp"
 #include "rim_layouts.hpp"
@@ -140,6 +144,8 @@ TEST(FilmBoundaries, CircularRimHeight) {
     std::printf("circular rim R = %d dx, %-22s max |h/h_interior - 1| = %.2e\n", rim_ring, kModeNames[mode],
                 worst[mode]);
   }
+  // Required 3%. Measured with the solver's variant (mirror, normal, +Δx/2): 6.45e-3, a margin of
+  // 4.6×; the plain sum with rim neighbours measures 4.76e-2 (so the second check has 3.7×).
   EXPECT_LT(worst[4], 0.03);
   EXPECT_LT(worst[4], 0.5 * worst[2]);
 }
@@ -240,7 +246,11 @@ RimRun run_disk_in_rim(FilmParams p, int rim_ring, size_t steps, double initial_
 TEST(FilmBoundaries, FilmAtRestInARimStaysAtRest) {
   FilmParams p = soft_film();
   const double c_s = std::sqrt(2.0 * p.alpha_h * p.gamma0 / (p.density * kH0));
-  const RimRun r = run_disk_in_rim(p, 12, 150, 0.0);
+  // Reseeding on (default threshold, every step), so "a film at rest reseeds nothing" is checked.
+  FilmParams reseeding = p;
+  reseeding.reseeding.enabled = true;
+  reseeding.reseeding.interval = 0.0;
+  const RimRun r = run_disk_in_rim(reseeding, 12, 150, 0.0);
   const double bound = 2.0 * c_s * r.h_error0;
   FilmParams symmetric = p;
   symmetric.boundary.near_wall_difference = false;
@@ -285,8 +295,13 @@ TEST(FilmBoundaries, DiskUnderGravityInARimWithReseeding) {
 TEST(FilmBoundaries, ReseedIdsAndSchedule) {
   EXPECT_EQ(reseed_id(5, 3), (std::uint64_t{1} << 63) | (std::uint64_t{3} << 28) | 5u);
   EXPECT_THROW(reseed_id(std::uint64_t{1} << 28, 0), Error);
-  EXPECT_THROW(reseed_id(0, std::uint64_t{1} << 35), Error);
-  EXPECT_NO_THROW(reseed_id((std::uint64_t{1} << 28) - 1, (std::uint64_t{1} << 35) - 1));
+  EXPECT_THROW(reseed_id(0, std::uint64_t{1} << 34), Error);  // bits 63..62 are the id kind
+  EXPECT_NO_THROW(reseed_id((std::uint64_t{1} << 28) - 1, (std::uint64_t{1} << 34) - 1));
+  // Kind tag 10 whatever the step and rim id: never a bulk id (01) nor a reserved one (11).
+  EXPECT_EQ(particle_ids::kind_of(reseed_id(0, 0)), particle_ids::kReseededFilmKind);
+  EXPECT_EQ(particle_ids::kind_of(reseed_id((std::uint64_t{1} << 28) - 1, (std::uint64_t{1} << 34) - 1)),
+            particle_ids::kReseededFilmKind);
+  EXPECT_EQ(particle_ids::kFirstBulkId, std::uint64_t{1} << 62);
   EXPECT_TRUE(is_reseeding_step(0.3, 0.1, 0.0));
   EXPECT_FALSE(is_reseeding_step(0.0, 0.4e-3, 1e-3));
   EXPECT_TRUE(is_reseeding_step(0.8e-3, 0.4e-3, 1e-3));
@@ -370,6 +385,7 @@ TEST(FilmBoundaries, RestartWithReseedingIsBitwise) {
   p.reseeding.threshold = 1.2;
   p.reseeding.probability = 0.7;
   p.solids = {testing::ring_solid(8 * kDx)};
+  p.solids[0].velocity = {0.0, 0.2, 0.0};  // a moving rim: film.time must come back with the restart
   const testing::RingDisk disk = testing::ring_disk(8, 8, kDx);
   auto start = [&](FilmSolver& solver) {
     auto c = std::make_unique<testing::SerialFilmContext>(testing::ring_disk_particles(solver, disk, kH0), 4 * kDx);
@@ -390,6 +406,9 @@ TEST(FilmBoundaries, RestartWithReseedingIsBitwise) {
   }
   PhysicsState saved;
   a.save_state(saved);
+  ASSERT_EQ(saved.scalars.count("film.time"), 1u);
+  EXPECT_EQ(saved.scalars.at("film.time"), t);
+  const double reseeded_at_restart = saved.scalars.at("film.reseeded_particles");
   FilmSolver b(p);
   FieldRegistry registry;
   b.declare_fields(registry);
@@ -432,11 +451,152 @@ TEST(FilmBoundaries, RestartWithReseedingIsBitwise) {
   }
   EXPECT_EQ(mismatches, 0u);
   const FilmDiagnostics da = a.diagnostics(*ca), db = b.diagnostics(cb);
-  EXPECT_GT(da.reseeded_particles, 0.0);
+  EXPECT_GT(reseeded_at_restart, 0.0);
+  EXPECT_GT(da.reseeded_particles, reseeded_at_restart);  // the restarted half reseeds too
   EXPECT_EQ(da.reseeded_particles, db.reseeded_particles);
   EXPECT_EQ(da.reseeded_volume, db.reseeded_volume);
-  std::printf("restart with reseeding: %.0f particles reseeded by step 80, %zu particles\n", da.reseeded_particles,
-              x.n_owned());
+  std::printf("restart with reseeding (rim moving at 0.2 m/s): %.0f particles reseeded by step 40, %.0f by step 80, "
+              "%zu particles\n", reseeded_at_restart, da.reseeded_particles, x.n_owned());
+
+  // Without film.time the restart is refused (a moving solid would be put back at t = 0).
+  PhysicsState no_time = saved;
+  no_time.scalars.erase("film.time");
+  FilmSolver c(p);
+  FieldRegistry registry_c;
+  c.declare_fields(registry_c);
+  testing::SerialFilmContext cc(testing::ring_disk_particles(c, disk, kH0), 4 * kDx);
+  EXPECT_THROW(c.load_state(cc, no_time), Error);
+  // A rim marker naming no solid is refused on restart as on setup.
+  FilmSolver d(p);
+  FieldRegistry registry_d;
+  d.declare_fields(registry_d);
+  ParticleSet bad = testing::ring_disk_particles(d, disk, kH0);
+  for (size_t i = 0; i < bad.n_owned(); ++i)
+    if (bad.data(d.fields().boundary)[i] != 0.0) {
+      bad.data(d.fields().boundary)[i] = 2.0;  // solid 1 of a list of one
+      break;
+    }
+  testing::SerialFilmContext cd(std::move(bad), 4 * kDx);
+  try {
+    d.load_state(cd, saved);
+    ADD_FAILURE() << "restart accepted a rim marker naming no solid";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("boundary 2"), std::string::npos) << e.what();
+  }
+}
+
+// Items 1, 2 and 7 of the review: bad reseeding input stops at setup, naming the deck key.
+TEST(FilmBoundaries, ReseedingInputIsChecked) {
+  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\n";
+  const std::string rim = "boundaries:\n  - {type: circular_rim, radius: 0.5, wire_radius: 0.01}\n";
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      film_params_from_deck(Deck::from_text(text, "deck.yaml"));
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // Reseeding without solids (line 4 holds the key).
+  std::string m = error_of(head + "film:\n  reseeding: {enabled: true}\n");
+  EXPECT_NE(m.find("deck.yaml:5"), std::string::npos) << m;
+  EXPECT_NE(m.find("film.reseeding.enabled"), std::string::npos) << m;
+  // A threshold not above wall_margin + 0.5 = 1 spacing.
+  m = error_of(head + rim + "film:\n  reseeding: {enabled: true, threshold: 1.0}\n");
+  EXPECT_NE(m.find("deck.yaml:7"), std::string::npos) << m;
+  EXPECT_NE(m.find("film.reseeding.threshold"), std::string::npos) << m;
+  EXPECT_EQ(error_of(head + rim + "film:\n  reseeding: {enabled: true, threshold: 1.01}\n"), "");
+  EXPECT_EQ(error_of(head + "film:\n  reseeding: {enabled: false, threshold: 0.5}\n"), "");  // off: harmless
+
+  // A rim id beyond the 28 bits of the reseeded ids is refused at setup, not at the first reseed.
+  FilmParams p = soft_film();
+  p.solids = {testing::ring_solid(8 * kDx)};
+  p.reseeding.enabled = true;
+  FilmSolver solver(p);
+  ParticleSet ps = testing::ring_disk_particles(solver, testing::ring_disk(8, 8, kDx), kH0);
+  for (size_t i = 0; i < ps.n_owned(); ++i)
+    if (ps.data(solver.fields().boundary)[i] != 0.0) ps.ids()[i] += std::uint64_t{1} << 28;
+  testing::SerialFilmContext context(std::move(ps), 4 * kDx);
+  try {
+    solver.setup(context, {kDx, {}, {0, 0, 1}});
+    ADD_FAILURE() << "setup accepted a rim id >= 2^28 with reseeding on";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("rim ids must be <"), std::string::npos) << e.what();
+  }
+}
+
+// Item 4 of the review: κ_c and the diffusion next to a rim particle whose own h is that of a
+// half neighbourhood (V/h doubled). A flat hexagonal half plane bent into z = κ x²/2, rim row 0.
+TEST(FilmBoundaries, CurvatureAndDiffusionTreatRimNeighbours) {
+  const double H = 4.0 * kDx;
+  HexHalfPlane lattice = hex_half_plane(0, 10, 10, kDx);
+  const size_t n = lattice.V.size();
+  const double kappa = 2.0;  // 1/m
+  for (size_t i = 0; i < n; ++i) lattice.x[3 * i + 2] = 0.5 * kappa * lattice.x[3 * i] * lattice.x[3 * i];
+  std::vector<std::uint64_t> ids(n);
+  for (size_t i = 0; i < n; ++i) ids[i] = i;
+  const NeighborList nl = lists_for(lattice.x, ids, H);
+  std::vector<double> normal(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const double slope = kappa * lattice.x[3 * i], len = std::sqrt(1.0 + slope * slope);
+    normal[3 * i] = -slope / len;
+    normal[3 * i + 1] = 0.0;
+    normal[3 * i + 2] = 1.0 / len;
+  }
+  const FilmNeighborRule rule{H, 0.2};
+  std::vector<double> h(n, kH0), h_rim_halved(n, kH0);
+  for (size_t i = 0; i < n; ++i)
+    if (lattice.rim[i] != 0.0) h_rim_halved[i] = 0.5 * kH0;
+  // Eq. (21) as written (the fit is exact under any weights, so it cannot show the area).
+  const CurvatureOptions paper{CurvatureScheme::kPaperLaplacian, false};
+  std::vector<double> uniform(n), with_rims(n), ignored(n);
+  compute_mean_curvature(n, lattice.x.data(), normal.data(), lattice.V.data(), h.data(), nl, rule, uniform.data(), paper);
+  compute_mean_curvature(n, lattice.x.data(), normal.data(), lattice.V.data(), h_rim_halved.data(), nl, rule,
+                         with_rims.data(), paper, lattice.rim.data());
+  compute_mean_curvature(n, lattice.x.data(), normal.data(), lattice.V.data(), h_rim_halved.data(), nl, rule,
+                         ignored.data(), paper);
+  size_t differ = 0, checked = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (lattice.rim[i] != 0.0 || lattice.row[i] > 3) continue;
+    ++checked;
+    // A_j := A_i = V/h0 exactly: the same sum as with every h = h0, bit for bit.
+    EXPECT_EQ(with_rims[i], uniform[i]) << i;
+    if (ignored[i] != uniform[i]) ++differ;
+  }
+  EXPECT_GT(checked, 0u);
+  EXPECT_EQ(differ, checked);  // without `boundary` the doubled rim area does show
+
+  // Diffusion: uniform c = 1 on the fluid, 5 on the rim. With `boundary` nothing flows from the
+  // rim (the fluid stays at 1 exactly) and the rim keeps its value; without, the fluid next to it
+  // rises. Σ A_i c_i over the fluid is conserved for any c (round-off, relative 1e-14: a few
+  // hundred terms of O(1) with ulp 2e-16).
+  std::vector<double> c(n), updated(n), plain(n);
+  for (size_t i = 0; i < n; ++i) c[i] = lattice.rim[i] != 0.0 ? 5.0 : 1.0;
+  const double dt = 1e-3, D = 0.01;  // dt·D·Σ A L̄ ≈ 0.3 (stable)
+  const DiffusedField field{c.data(), D, updated.data()};
+  const DiffusedField field_plain{c.data(), D, plain.data()};
+  diffuse_fields(n, lattice.x.data(), normal.data(), lattice.V.data(), h_rim_halved.data(), nl, rule, dt,
+                 std::span<const DiffusedField>(&field, 1), lattice.rim.data());
+  diffuse_fields(n, lattice.x.data(), normal.data(), lattice.V.data(), h_rim_halved.data(), nl, rule, dt,
+                 std::span<const DiffusedField>(&field_plain, 1));
+  size_t rose = 0;
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(updated[i], c[i]) << i;
+    if (lattice.rim[i] == 0.0 && plain[i] > 1.0) ++rose;
+  }
+  EXPECT_GT(rose, 0u);
+  double before = 0.0, after = 0.0, scale = 0.0;
+  for (size_t i = 0; i < n; ++i) c[i] = lattice.rim[i] != 0.0 ? 5.0 : 1.0 + std::sin(37.0 * lattice.x[3 * i]);
+  diffuse_fields(n, lattice.x.data(), normal.data(), lattice.V.data(), h_rim_halved.data(), nl, rule, dt,
+                 std::span<const DiffusedField>(&field, 1), lattice.rim.data());
+  for (size_t i = 0; i < n; ++i) {
+    if (lattice.rim[i] != 0.0) continue;
+    const double A = lattice.V[i] / h_rim_halved[i];
+    before += A * c[i];
+    after += A * updated[i];
+    scale += A * std::fabs(c[i]);
+  }
+  EXPECT_NEAR(after, before, 1e-14 * scale);
 }
 
 }  // namespace
