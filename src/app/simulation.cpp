@@ -16,6 +16,8 @@
 #include "io/diagnostics_csv.hpp"
 #include "io/frame_writer.hpp"
 #include "parallel/migration.hpp"
+#include "scenes/bulk_scene.hpp"
+#include "scenes/coupled_scene.hpp"
 #include "scenes/film_scene.hpp"
 #include "scenes/kinematic.hpp"
 
@@ -50,6 +52,8 @@ double peak_resident_bytes() {
 std::unique_ptr<Physics> make_physics(const Deck& deck) {
   const std::string type = deck.string("scene.type");
   if (type == "kinematic") return std::make_unique<KinematicPhysics>(kinematic_params_from_deck(deck));
+  if (type == "bulk_block") return make_bulk_scene(deck);
+  if (deck.boolean("transitions.enabled")) return make_coupled_scene(deck);
   return make_film_scene(deck);
 }
 

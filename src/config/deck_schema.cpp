@@ -91,7 +91,7 @@ std::vector<KeySpec> declare_schema() {
     real           ("run.max_speed",  "m/s", "100", "> 0", "", "a particle faster than this stops the run"),
     control(integer("run.verbosity",  "1", "[0, 2]", "0 quiet, 1 normal, 2 verbose")),
 
-    choice ("scene.type", {"kinematic", "bubble", "mesh_bubble", "flat_film", "disk_film"}, kRequired, "scene that makes the initial particles"),
+    choice ("scene.type", {"kinematic", "bubble", "mesh_bubble", "flat_film", "disk_film", "bulk_block"}, kRequired, "scene that makes the initial particles"),
     real   ("scene.radius",             "m", "1", "> 0", "R", "radius of the bubble or disk"),
     vector3("scene.center",             "m", "[0, 0, 0]", "c", "centre of the bubble or disk"),
     integer("scene.film_particles",     "10000", ">= 0", "number of film particles"),
@@ -128,6 +128,8 @@ std::vector<KeySpec> declare_schema() {
     boolean("film.tangential_terms",    "true", "include the tangential forces (pressure, Marangoni, viscosity, vorticity confinement); false leaves the normal forces only"),
     vector3("film.gravity",             "m/s²", "[0, 0, 0]", "g", "gravitational acceleration"),
     boolean("film.closed_bubble",       "false", "add the pressure of the enclosed gas, p_b V_b = const (§7.2)"),
+    boolean("film.edge_tension",        "false", "pull free film edges into the film with 2γ per unit length (Taylor–Culick; not in the paper, film/edge_tension.hpp)"),
+    real   ("film.edge_threshold",      "1", "0.5", "[0, 1]", "t", "edge weight clamp((e/e_edge − t)/(1 − t), 0, 1) of the neighbourhood offset e (film/edge_tension.hpp; dimensionless)"),
     real   ("film.ambient_pressure",    "Pa", "0", ">= 0", "p_a, §7.2", "air pressure outside; 0 means 10× the Laplace jump 4γ̄/R_eq (γ̄ the area-weighted mean γ, R_eq from the gas volume); 101325 Pa makes the breathing mode very stiff"),
     real   ("film.vorticity_confinement", "1", "0", ">= 0", "c_ζ, §6.4", "strength of the vorticity confinement force"),
     real   ("film.vorticity_diffusivity", "m²/s", "0", ">= 0", "", "diffusion coefficient of the carried vorticity ζ (§6.4)"),
@@ -146,6 +148,48 @@ std::vector<KeySpec> declare_schema() {
     }, "pushes applied to the film inside a sphere during a time window (Fig. 4, 18)"),
   };
   auto append = [&s](std::vector<KeySpec> keys) { s.insert(s.end(), keys.begin(), keys.end()); };
+  // The volumetric solver (§7.1, bulk/bulk_params.hpp) and its cube scene.
+  append({
+    real   ("scene.bulk.edge_length",  "m", "0.01", "> 0", "L", "edge of the bulk_block cube of fluid"),
+    real   ("scene.bulk.spacing",      "m", "0.0005", "> 0", "Δx", "lattice spacing of the bulk particles"),
+    vector3("scene.bulk.center",       "m", "[0, 0, 0]", "", "centre of the bulk_block cube"),
+    real   ("bulk.density",            "kg/m³", "1000", "> 0", "ρ₀", "rest density of the bulk liquid"),
+    real   ("bulk.sound_speed",        "m/s", "10", "> 0", "c", "numerical sound speed; take it >= 10× the largest flow speed"),
+    choice ("bulk.state_equation",     {"linear", "tait"}, "linear", "linear: p = ρ₀c²(ρ/ρ₀ − 1), eq. (18) with α_p = ρ₀c²; tait: p = (ρ₀c²/k)((ρ/ρ₀)^k − 1)"),
+    real   ("bulk.tait_exponent",      "1", "7", ">= 1", "k", "exponent of the Tait state equation (dimensionless)"),
+    boolean("bulk.clamp_negative_pressure", "true", "clamp negative pressures to zero (free surfaces have a density deficit)"),
+    real   ("bulk.viscosity",          "Pa·s", "1e-3", ">= 0", "μ", "dynamic viscosity (Morris et al. 1997 form)"),
+    real   ("bulk.surface_tension",    "N/m", "0.072", ">= 0", "γ", "surface tension (Akinci et al. 2013 cohesion + curvature)"),
+    real   ("bulk.surface_tension_calibration", "1", "0.49", "> 0", "s", "Akinci's γ_A = s·γ/(4ρ₀²H²J), J = 21/28160 (Kirkwood–Buff); s is calibrated by the Laplace test, docs/validation/bulk.md (dimensionless)"),
+    real   ("bulk.curvature_weight",   "1", "0.005", ">= 0", "w_c", "weight of Akinci's curvature term −γ_A w_c (m_j/H³)(n_i − n_j) (dimensionless)"),
+    real   ("bulk.adhesion",           "1", "0", ">= 0", "β", "Akinci adhesion to solids and rims, relative to γ_A (dimensionless); not used until solids are wired"),
+    real   ("bulk.kernel_radius",      "1", "2.3", "[1.5, 6]", "", "kernel support radius in particle spacings (2.3: about 50 neighbours)"),
+    vector3("bulk.gravity",            "m/s²", "[0, 0, 0]", "g", "gravitational acceleration of the bulk particles"),
+  });
+
+  // Codimension transitions film <-> bulk (§7.1, transitions/transitions.hpp) and the bulk drops
+  // of the coupled scenes (scenes/coupled_scene.hpp).
+  append({
+    boolean("transitions.enabled",            "false", "run the film scene coupled to the bulk solver, with codimension transitions (§7.1)"),
+    boolean("transitions.film_to_bulk",       "true", "film particles meeting the criteria below become bulk particles"),
+    boolean("transitions.bulk_to_film",       "true", "bulk particles reaching the film become film particles"),
+    real   ("transitions.curvature_threshold", "1/m", "0", ">= 0", "κ₀", "a film particle with |2κ_c| above this goes to the bulk; 0 switches the criterion off"),
+    integer("transitions.min_neighbors",      "2", ">= 0", "a film particle with fewer film neighbours within the support H goes to the bulk (the paper's n_i < 2)"),
+    real   ("transitions.merge_radius",       "1", "2", "> 0", "", "a bulk particle merges with its nearest film particle within this many bulk spacings ..."),
+    real   ("transitions.merge_distance",     "1", "0.5", "> 0", "", "... when its offset along that particle's normal is below this many bulk spacings (dimensionless)"),
+    real   ("transitions.puncture.time",      "s", "-1", "", "", "time of the scripted puncture (Fig. 5); negative: none"),
+    vector3("transitions.puncture.center",    "m", "[0, 0, 0]", "", "centre of the punctured region"),
+    real   ("transitions.puncture.radius",    "m", "0", ">= 0", "", "film particles within this distance of the centre go to the bulk at the puncture"),
+    real   ("transitions.puncture.speed",     "m/s", "0", ">= 0", "", "inward push (along −n) at the puncture, tapering linearly to 0 at twice the radius"),
+    real   ("scene.pinned_band_width",        "m", "0", ">= 0", "", "coupled scenes: film particles farther than scene.radius minus this from scene.center are fixed (boundary = 1), a stand-in for the rims of §7.3; make it >= 2H"),
+    integer("scene.drops.count",              "0", "[0, 64]", "bulk drops placed above the film, evenly on a circle"),
+    real   ("scene.drops.radius",             "m", "0.01", "> 0", "", "radius of each drop (a lattice of spacing scene.bulk.spacing inside the sphere)"),
+    real   ("scene.drops.height",             "m", "0.05", "", "", "height of the drop centres above scene.center, along +z"),
+    real   ("scene.drops.ring_radius",        "m", "0", ">= 0", "", "radius of the circle (about scene.center, in the z plane) the drop centres lie on"),
+    real   ("scene.drops.particle_mass",      "kg", "0", ">= 0", "", "mass of each drop particle; 0: the bulk lattice mass ρ₀/ΣW. A film can absorb only particles of about its own particle mass 2ρh₀Δx_f²"),
+    real   ("scene.drops.speed",              "m/s", "0", "", "", "initial velocity of the drops along −z"),
+    real   ("scene.drops.surfactant",         "1", "0", ">= 0", "Γ_d", "surfactant concentration of the drops: a drop particle of mass m carries the amount Γ_d·m/(2ρh₀) m², the Γ_d it has when it lies in the film at h₀"),
+  });
 
   append(control({
     real   ("parallel.skin",                "1", "0.25", "[0, 1]", "", "Verlet skin, as a fraction of the support radius"),
@@ -182,6 +226,11 @@ const std::vector<std::pair<std::string, std::string>> kSectionDescriptions = {
   {"film", "Thin-film physics (paper §5–§7)"},
   {"film.vortices", "Vortices seeded at the start (§9, Fig. 4)"},
   {"film.periodic_force", "Rotating external force (§9, Fig. 8)"},
+  {"scene.bulk", "The cube of the bulk_block scene"},
+  {"bulk", "Volumetric SPH (§7.1): droplets, Akinci surface tension"},
+  {"transitions", "Codimension transitions film ↔ bulk (§7.1)"},
+  {"transitions.puncture", "Scripted puncture of a bubble (Fig. 5)"},
+  {"scene.drops", "Bulk drops above the film of a coupled scene (Fig. 15)"},
   {"parallel", "Parallel tuning"},
   {"output", "Frames and diagnostics"},
   {"output.colour", "Thin-film interference colour (§8)"},

@@ -25,6 +25,8 @@ FilmParams film_params_from_deck(const Deck& deck) {
   p.tangential_terms = deck.boolean("film.tangential_terms");
   p.gravity = deck.vector3("film.gravity");
   p.closed_bubble = deck.boolean("film.closed_bubble");
+  p.edge_tension = deck.boolean("film.edge_tension");
+  p.edge_threshold = deck.real("film.edge_threshold");
   p.ambient_pressure = deck.real("film.ambient_pressure");
   p.vorticity_confinement = deck.real("film.vorticity_confinement");
   p.vorticity_diffusivity = deck.real("film.vorticity_diffusivity");
@@ -79,6 +81,7 @@ void validate_film_params(const FilmParams& p) {
   require(std::isfinite(p.kernel_radius) && p.kernel_radius >= 1, "film.kernel_radius must be >= 1 (spacings)");
   require(p.neighbor_normal_dot >= -1 && p.neighbor_normal_dot <= 1, "film.neighbor_normal_dot must be in [-1, 1]");
   require(finite3(p.gravity), "film.gravity must be finite");
+  require(p.edge_threshold >= 0 && p.edge_threshold <= 1, "film.edge_threshold must be in [0, 1]");
   require(std::isfinite(p.ambient_pressure) && p.ambient_pressure >= 0, "film.ambient_pressure must be >= 0 (Pa)");
   require(std::isfinite(p.vorticity_confinement) && p.vorticity_confinement >= 0,
           "film.vorticity_confinement must be >= 0");

@@ -46,6 +46,10 @@ struct FilmParams {
   double periodic_amplitude = 0.0;      // β [m/s²], §9
   double periodic_period = 1.0;         // T [s]
   std::vector<FilmImpulse> impulses;
+  // Free-edge tension 2γ per unit length (not in the paper; film/edge_tension.hpp): on for films
+  // that tear (bubble rupture), weighted by the neighbourhood offset (edge_threshold).
+  bool edge_tension = false;
+  double edge_threshold = 0.5;          // dimensionless, in [0, 1]
   double cfl = 0.1;                     // C of the time-step rule
   double max_speed = 100.0;             // [m/s], faster particles stop the run
   std::uint64_t seed = 1;               // counter-based random numbers

@@ -12,6 +12,7 @@
 #include "core/random.hpp"
 #include "film/advected_height.hpp"
 #include "film/curvature.hpp"
+#include "film/edge_tension.hpp"
 #include "film/film_forces.hpp"
 #include "film/film_operators.hpp"
 #include "film/height.hpp"
@@ -43,7 +44,7 @@ const FilmFields& FilmSolver::declare_fields(FieldRegistry& registry) {
 void FilmSolver::restore(StepContext& context, double spacing, std::vector<BubbleGas> bubbles) {
   if (!fields_declared_) throw std::logic_error("FilmSolver::restore before declare_fields");
   if (!(spacing > 0.0 && std::isfinite(spacing))) fail("film restart: the particle spacing must be > 0");
-  if (params_.closed_bubble && bubbles.empty())
+  if (params_.closed_bubble && bubbles.empty() && !bubbles_opened_)
     fail("film restart: film.closed_bubble is true but the checkpoint holds no bubble gas state");
   spacing_ = spacing;
   bubbles_ = std::move(bubbles);
@@ -53,6 +54,7 @@ void FilmSolver::restore(StepContext& context, double spacing, std::vector<Bubbl
 
 void FilmSolver::save_state(PhysicsState& state) const {
   state.scalars["film.spacing"] = spacing_;
+  if (bubbles_opened_) state.scalars["film.bubbles_opened"] = 1.0;
   std::vector<double> constants, ambient;
   for (const BubbleGas& b : bubbles_) {
     constants.push_back(b.gas_constant);
@@ -65,6 +67,8 @@ void FilmSolver::save_state(PhysicsState& state) const {
 void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
   auto spacing = state.scalars.find("film.spacing");
   if (spacing == state.scalars.end()) fail("film restart: the checkpoint has no 'film.spacing'");
+  if (auto opened = state.scalars.find("film.bubbles_opened"); opened != state.scalars.end())
+    bubbles_opened_ = opened->second != 0.0;
   std::vector<BubbleGas> bubbles;
   auto constants = state.arrays.find("film.bubble_gas_constant");
   auto ambient = state.arrays.find("film.bubble_ambient_pressure");
@@ -301,6 +305,9 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
     if (params_.viscosity != 0.0) force_reads.push_back(f.velocity);
     if (params_.vorticity_confinement != 0.0) force_reads.push_back(f.vorticity);
   }
+  if (params_.edge_tension)
+    for (FieldId id : {f.position, f.normal, f.half_volume, f.h})
+      if (std::find(force_reads.begin(), force_reads.end(), id) == force_reads.end()) force_reads.push_back(id);
   passes.push_back({"FilmForces", kFilm, force_reads, {f.acceleration},
                     [this, time](StepContext& c) { run_forces(c, time); }});
   // Integrate also moves the particles; it tells the engine by positions_moved(), which brings
@@ -426,6 +433,9 @@ void FilmSolver::run_forces(StepContext& context, double time) {
     add_tangential_forces(in, terms, a);
   }
   add_capillary_force(n, normal, V, m, h, gamma, ps.data(fields_.two_kappa_c), a);
+  if (params_.edge_tension)
+    add_edge_tension(n, ps.data(fields_.position), normal, V, m, h, gamma, ps.data(fields_.boundary),
+                     context.neighbors(kFilm), neighbor_rule(), params_.edge_threshold, params_.kernel_radius, a);
   if (!bubbles_.empty()) add_gas_pressure_force(n, normal, V, m, h, ps.data(fields_.bubble), bubbles_, a);
   add_gravity(n, params_.gravity, a);
   add_impulses(n, ps.data(fields_.position), normal, params_.impulses, time, a);
@@ -469,6 +479,18 @@ void FilmSolver::run_height(StepContext& context) {
     if (!(h[i] > 0.0 && std::isfinite(h[i])))
       problem = particle_name(ps, i) + " has numerical height " + std::to_string(h[i]) + " m";
   check_collective(context.comm(), problem);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Codimension transitions
+
+void FilmSolver::open_bubbles(StepContext& context) {
+  ParticleSet& ps = context.particles(kFilm);
+  double* bubble = ps.data(fields_.bubble);
+  for (size_t i = 0; i < ps.n_owned(); ++i) bubble[i] = -1.0;
+  context.mark_written(kFilm, std::span<const FieldId>(&fields_.bubble, 1));
+  bubbles_.clear();
+  bubbles_opened_ = true;
 }
 
 // ---------------------------------------------------------------------------------------------

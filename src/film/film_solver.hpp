@@ -107,6 +107,12 @@ class FilmSolver {
   // Fill the output-only fields thickness_nm = 2ĥ·1e9, area = V/h (colour is io's; the frame writer adds owner_rank).
   void fill_output_fields(StepContext& context);
 
+  // Codimension transitions (transitions/): a punctured bubble is open. Removes every bubble (no
+  // gas pressure from now on, particles' bubble = −1); remembered in save_state as
+  // "film.bubbles_opened", so a restart after the puncture does not expect gas constants.
+  void open_bubbles(StepContext& context);
+  bool bubbles_opened() const { return bubbles_opened_; }
+
   // Per-bubble gas state (refreshed by every step, stable_dt and diagnostics).
   const std::vector<BubbleGas>& bubbles() const { return bubbles_; }
   double spacing() const { return spacing_; }
@@ -131,6 +137,7 @@ class FilmSolver {
   bool fields_declared_ = false;
   double spacing_ = 0.0;
   std::vector<BubbleGas> bubbles_;
+  bool bubbles_opened_ = false;
 };
 
 }  // namespace tfsph

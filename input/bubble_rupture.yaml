@@ -1,0 +1,64 @@
+# Bubble rupture (Fig. 5, §7.1): the soft bubble of input/oscillating_bubble.yaml (R = 0.5 m,
+# γ0 = 1e-5 N/m, 2h0 = 500 nm) at rest, punctured at t = 0.05 s at its +x pole: the film particles
+# within 6 cm go to the bulk solver with an inward push, the gas pressure switches off
+# (FilmSolver::open_bubbles), and the hole's edge retracts; particles whose |2κ_c| exceeds κ0 or
+# that lose their film neighbours follow into the bulk. Taylor–Culick predicts an edge speed
+# √(2γ0/(ρ·2h0)) = 0.2 m/s (docs/validation/rupture.md; film.edge_tension adds the free-edge
+# pull the paper's model lacks). Measure: /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture
+#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml
+schema_version: 1
+run:
+  end_time: 1.0             # s: the edge travels 0.2 m at the Taylor–Culick speed
+  frame_interval: 0.02      # s
+  cfl: 0.1
+  seed: 2021
+scene:
+  type: bubble
+  radius: 0.5               # m
+  film_particles: 4000      # spacing 2.8 cm
+  bulk:
+    # Bulk spacing: sets the bulk kernel radius (2.3 × 8 mm). A film particle carries
+    # 2ρh0·4πR²/N = 3.9e-7 kg, far less than a bulk lattice particle (ρΔx³ = 5e-4 kg), so the
+    # fragments are sparse and fly nearly ballistically, as the film's mass per area is tiny.
+    spacing: 0.008          # m
+film:
+  density: 1000.0           # kg/m³
+  viscosity: 1.0e-3         # Pa·s
+  gamma0: 1.0e-5            # N/m
+  gamma_a: 0.0              # N/m
+  rest_half_thickness: 250.0e-9   # m: 2h = 500 nm, a green film
+  kernel_radius: 4.0        # particle spacings
+  # α_h: the height pressure p = α_h (γ0/h0)(h/h0) (no "−1", film/pressure.hpp) pushes a free
+  # edge outward and closes the hole (docs/validation/rupture.md); 0.1 keeps the film even
+  # while the edge tension wins.
+  alpha_h: 0.1
+  closed_bubble: true
+  ambient_pressure: 0.0     # 0: ten times the Laplace jump
+  vorticity_confinement: 1.0
+  vorticity_diffusivity: 1.0e-5   # m²/s
+  vortices:
+    count: 20
+    strength: 2.0           # 1/s
+    radius: 0.05            # m
+  edge_tension: true        # the free-edge pull 2γ (Taylor–Culick), not in the paper; false: the paper's model
+bulk:
+  density: 1000.0           # kg/m³
+  sound_speed: 1.0          # m/s: 5× the fastest flow (the fragments barely touch)
+  viscosity: 1.0e-3         # Pa·s
+  surface_tension: 1.0e-5   # N/m, the film's
+  kernel_radius: 2.3
+transitions:
+  enabled: true
+  film_to_bulk: true
+  bulk_to_film: false       # the fragments must not fall back into the retracting film
+  # κ0: 10× the sphere's 2κ_c = 2/R = 4 1/m, i.e. a fold of radius 5 cm (1.8 spacings); the
+  # undisturbed film never reaches it, the hole's curled edge does (docs/validation/rupture.md).
+  curvature_threshold: 40.0 # 1/m
+  min_neighbors: 2
+  puncture:
+    time: 0.05              # s
+    center: [0.5, 0.0, 0.0] # m, the +x pole
+    radius: 0.06            # m
+    speed: 0.2              # m/s, inward
+checkpoint:
+  time_interval: 0.5        # s

@@ -1,0 +1,96 @@
+#pragma once
+// Codimension transitions between the film (codimension 1) and the bulk (codimension 0), §7.1.
+//
+// Film → bulk: an owned, non-rim film particle i goes to the bulk solver when |2κ_c,i| > κ0
+// (transitions.curvature_threshold; the paper's κ_c > κ0, taken on |2κ_c| so a sharp fold of
+// either sign counts) or when it has fewer than transitions.min_neighbors film neighbours
+// (film/film_neighbors.hpp rule) within the support H. The bulk particle keeps the id, x and u,
+// takes the whole mass 2m (film particles carry the half mass), the surfactant amount (V/h)Γ [m²]
+// and thickness_nm = 2ĥ·1e9 (for colour).
+// Bulk → film: an owned bulk particle b whose nearest film particle s (ties: lower id) within
+// transitions.merge_radius bulk spacings has |(x_b − x_s)·n_s| < transitions.merge_distance bulk
+// spacings, and approaches it ((u_b − u_s)·n_s has the sign opposite to (x_b − x_s)·n_s, or the
+// offset is zero), becomes a film particle: id, x, u, m = m_b/2, V = m/ρ_film, n = n_s, bubble of
+// s, boundary 0, ζ = 0, ĥ = thickness_nm/2e9 (s's ĥ when 0), Γ = amount/(V/h_s) (the area the new
+// particle covers at s's height, so the amount is kept: the new particle's h is h_s until the
+// height pass after the transfer recomputes it). The "approaching" test keeps a particle that has
+// just left the film from being merged back in the next step.
+//
+// Both directions keep mass and momentum exactly: 2m and m_b/2 are exact in binary floating point.
+// Decisions are gather-only functions of the state (neighbour lists in ascending id), so the set
+// of transfers does not depend on the rank count. Where it runs in the step: docs/architecture.md.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "bulk/bulk_solver.hpp"
+#include "engine/step_context.hpp"
+#include "film/film_solver.hpp"
+
+namespace tfsph {
+
+class Deck;
+
+struct Puncture {
+  double time = -1.0;                       // s; < 0: none
+  std::array<double, 3> center{0.0, 0.0, 0.0};  // m
+  double radius = 0.0;                      // m: film particles within it go to the bulk
+  double speed = 0.0;                       // m/s: inward push, along −n, tapering to 0 at 2 × radius
+};
+
+struct TransitionParams {
+  bool film_to_bulk = true;
+  bool bulk_to_film = true;
+  double curvature_threshold = 0.0;  // κ0 [1/m]; 0 switches the curvature criterion off
+  int min_neighbors = 2;             // film neighbours within H; fewer → bulk
+  double merge_radius = 2.0;         // bulk spacings
+  double merge_distance = 0.5;       // bulk spacings
+  Puncture puncture;
+};
+
+TransitionParams transition_params_from_deck(const Deck& deck);
+
+// --- plain functions --------------------------------------------------------------------------
+
+// out[i] = 1 when owned film particle i meets the film → bulk criteria (rim particles never do).
+void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, const double* two_kappa_c,
+                       const double* boundary, const NeighborList& neighbors, const FilmNeighborRule& rule,
+                       double curvature_threshold, int min_neighbors, std::vector<char>& out);
+
+// target[b] = local film index of the nearest film particle s (ties: lower id) in cross[b] that
+// passes the merge test of bulk particle b, or −1. cross: bulk → film candidates within the merge
+// radius (neighbors/cross_neighbors.hpp).
+void find_merge_targets(size_t n_bulk, const double* xb, const double* ub, const double* xf, const double* nf,
+                        const double* uf, const std::uint64_t* film_ids, const NeighborList& cross,
+                        double merge_radius, double merge_distance, std::vector<long>& target);
+
+// Film particles within `radius` of `center` (owned, non-rim); the others within 2 radius get a
+// push of speed·(1 − d/(2 radius)) along −n.
+void puncture_film(size_t n_owned, const double* x, const double* normal, const double* boundary, const Puncture& p,
+                   double* velocity, std::vector<char>& out);
+
+// --- driver ----------------------------------------------------------------------------------
+
+struct TransitionCounts {
+  std::uint64_t film_to_bulk = 0, bulk_to_film = 0;  // global, this call
+};
+
+// Whole-system totals (exact sums): film (both halves) + bulk.
+struct CoupledTotals {
+  double mass = 0.0;                    // kg
+  double momentum[3] = {0.0, 0.0, 0.0};  // kg·m/s
+  double film_surfactant = 0.0;         // Σ_film (V/h) Γ [m²]
+  double bulk_surfactant = 0.0;         // Σ_bulk amount [m²]
+};
+CoupledTotals coupled_totals(StepContext& context, const FilmSolver& film, const BulkSolver& bulk);
+
+// Collective. Runs the transitions once (and the puncture when `puncture_now`). When any particle
+// moved, both species are rebuilt (particles_changed) and the derived fields recomputed: the film's
+// h (FilmSolver::restore) and the bulk's ρ, p, n (BulkSolver::restore). `before`/`after`, when
+// given, receive the totals just before and just after the move (h of the transfer time), for the
+// conservation diagnostics.
+TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSolver& bulk, const TransitionParams& params,
+                                 double skin_fraction, bool puncture_now, CoupledTotals* before = nullptr,
+                                 CoupledTotals* after = nullptr);
+
+}  // namespace tfsph

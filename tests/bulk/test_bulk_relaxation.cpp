@@ -1,0 +1,161 @@
+// The cube-relaxation validation at reduced size (docs/validation/bulk.md; full size through
+// tools/bulk_relaxation.py), on the parallel engine at 1, 2 and 3 ranks:
+// - the state after some steps is bitwise the same as a one-rank run (every rank computes that
+//   reference on MPI_COMM_SELF);
+// - a cube of fluid with surface tension and no gravity relaxes to a sphere whose mechanical
+//   pressure is the Laplace value 2γ/R.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "bulk/bulk_block.hpp"
+#include "bulk/bulk_solver.hpp"
+#include "bulk_shape.hpp"
+#include "engine/engine.hpp"
+
+namespace tfsph {
+namespace {
+
+// The deck input/cube_relaxation.yaml (its bulk.* keys and run.cfl), at 12 particles per edge
+// instead of 30.
+BulkParams relaxation_params() {
+  BulkParams p;
+  p.density = 1000;
+  p.sound_speed = 6;
+  p.viscosity = 0.2;
+  p.surface_tension = 0.072;
+  p.kernel_radius = 2.3;
+  p.cfl = 0.2;
+  return p;  // curvature weight and calibration s: the defaults (bulk_params.hpp, docs/validation/bulk.md)
+}
+
+constexpr int kPerEdge = 12;
+constexpr double kEdge = 0.01;  // m
+constexpr double kSpacing = kEdge / kPerEdge;
+constexpr double kJitter = 0.1;  // scene.jitter of the deck
+
+struct CubeRun {
+  explicit CubeRun(MPI_Comm comm) : solver(relaxation_params()), engine(comm, EngineSettings{0.15, 1.2, 50}) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    FieldRegistry registry;
+    fields = solver.declare_fields(registry);
+    engine.add_species(Species::kBulk, registry, solver.params().kernel_radius * kSpacing);
+    ParticleSet& ps = engine.particles(Species::kBulk);
+    BulkBlock block;
+    block.spacing = kSpacing;
+    block.per_edge = kPerEdge;
+    block.jitter = kJitter;
+    for (std::uint64_t k = static_cast<std::uint64_t>(rank); k < block.size(); k += static_cast<std::uint64_t>(size)) {
+      const size_t i = ps.add_owned(kFirstBulkId + k);
+      const std::array<double, 3> x = block.position(k);
+      for (int c = 0; c < 3; ++c) ps.data(fields.position)[3 * i + c] = x[c];
+    }
+    engine.distribute();
+    solver.setup(engine, BulkSetupOptions{kSpacing});
+  }
+  void run_to(double end_time) {
+    while (time < end_time) {
+      engine.set_step(step);
+      const double dt = std::min(solver.stable_dt(engine), end_time - time);
+      solver.advance(engine, dt, time, step);
+      time += dt;
+      ++step;
+    }
+  }
+  void run_steps(int steps) {
+    for (int s = 0; s < steps; ++s) {
+      engine.set_step(step);
+      const double dt = solver.stable_dt(engine);
+      solver.advance(engine, dt, time, step);
+      time += dt;
+      ++step;
+    }
+  }
+  // Every particle's field values on every rank, ordered by id.
+  std::vector<double> gather(FieldId f, int components) {
+    const ParticleSet& ps = engine.particles(Species::kBulk);
+    std::vector<double> local(ps.n_owned() * (components + 1));
+    for (size_t i = 0; i < ps.n_owned(); ++i) {
+      local[(components + 1) * i] = static_cast<double>(ps.ids()[i] - kFirstBulkId);
+      for (int c = 0; c < components; ++c) local[(components + 1) * i + 1 + c] = ps.data(f)[components * i + c];
+    }
+    int size = 1;
+    MPI_Comm_size(engine.comm(), &size);
+    int mine = static_cast<int>(local.size());
+    std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
+    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, engine.comm());
+    for (int r = 1; r < size; ++r) offsets[static_cast<size_t>(r)] = offsets[static_cast<size_t>(r - 1)] + counts[static_cast<size_t>(r - 1)];
+    std::vector<double> all(static_cast<size_t>(offsets.back() + counts.back()));
+    MPI_Allgatherv(local.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, engine.comm());
+    std::vector<double> out(all.size() / (components + 1) * components);
+    for (size_t k = 0; k < all.size(); k += components + 1) {
+      const auto id = static_cast<size_t>(all[k]);
+      for (int c = 0; c < components; ++c) out[components * id + c] = all[k + 1 + c];
+    }
+    return out;
+  }
+
+  BulkSolver solver;
+  Engine engine;
+  BulkFields fields;
+  double time = 0;
+  std::uint64_t step = 0;
+};
+
+TEST(BulkRelaxation, StateIsBitwiseIndependentOfTheRankCount) {
+  CubeRun serial(MPI_COMM_SELF), parallel(MPI_COMM_WORLD);
+  // 100 steps: the corners have rounded and particles have crossed rank boundaries and rebuilt
+  // the lists several times.
+  serial.run_steps(100);
+  parallel.run_steps(100);
+  EXPECT_EQ(serial.time, parallel.time);
+  for (FieldId f : {serial.fields.position, serial.fields.velocity, serial.fields.density, serial.fields.pressure,
+                    serial.fields.normal}) {
+    const int c = serial.engine.particles(Species::kBulk).fields().spec(f).components;
+    const std::vector<double> a = serial.gather(f, c), b = parallel.gather(f, c);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * a.size()), 0)
+        << "field " << serial.engine.particles(Species::kBulk).fields().spec(f).name;
+  }
+  const BulkDiagnostics ds = serial.solver.diagnostics(serial.engine), dp = parallel.solver.diagnostics(parallel.engine);
+  EXPECT_EQ(ds.kinetic_energy, dp.kinetic_energy);
+  EXPECT_EQ(ds.core_total_pressure, dp.core_total_pressure);
+}
+
+TEST(BulkRelaxation, CubeRelaxesToASphereAtTheLaplacePressure) {
+  CubeRun run(MPI_COMM_WORLD);
+  const BulkDiagnostics start = run.solver.diagnostics(run.engine);
+  const testing::DropShape cube = testing::drop_shape(run.gather(run.fields.position, 3), run.gather(run.fields.normal, 3),
+                                                      run.gather(run.fields.mass, 1));
+  run.run_to(0.15);  // 2400 steps; the drop is at rest from about 0.1 s (docs/validation/bulk.md)
+  const BulkDiagnostics end = run.solver.diagnostics(run.engine);
+  const testing::DropShape drop = testing::drop_shape(run.gather(run.fields.position, 3), run.gather(run.fields.normal, 3),
+                                                      run.gather(run.fields.mass, 1));
+  // The cube's own deviation is 12%; the measure must see it.
+  EXPECT_GT(cube.sphericity_deviation, 0.10);
+  // Sphericity within 2% (the validation criterion; 1.1% measured at this size, 12% for the cube).
+  EXPECT_LT(drop.sphericity_deviation, 0.02);
+  // Mechanical pressure inside within 10% of 2γ/R (the validation criterion; −0.2% measured).
+  EXPECT_NEAR(end.core_total_pressure, end.laplace_pressure, 0.10 * end.laplace_pressure);
+  // Mass is exact (constant masses); momentum stays zero to the rounding of the antisymmetric pair
+  // sums: 1e-15 kg·m/s is 2e-11 of the total mass times the peak speed (1e-3 kg × 0.05 m/s).
+  EXPECT_EQ(end.mass, start.mass);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(end.momentum[k], 0.0, 1e-15);
+  // It has come to rest: the kinetic energy left is below 0.1% of the surface energy the
+  // relaxation released, γ (6 L² − 4πR²) = 8.4e-6 J (measured: 1.5e-9 J, 0.02%).
+  const double released = relaxation_params().surface_tension * (6 * kEdge * kEdge - 4 * M_PI * std::pow(3 * kEdge * kEdge * kEdge / (4 * M_PI), 2.0 / 3.0));
+  EXPECT_LT(end.kinetic_energy, 1e-3 * released);
+  if (int rank = 0; MPI_Comm_rank(MPI_COMM_WORLD, &rank) == MPI_SUCCESS && rank == 0)
+    std::printf("bulk relaxation %d^3: sphericity deviation %.4f (cube %.4f), core pressure %.3f Pa (EOS %.3f), "
+                "Laplace %.3f Pa, kinetic energy %.3g J, %llu steps\n",
+                kPerEdge, drop.sphericity_deviation, cube.sphericity_deviation, end.core_total_pressure, end.core_pressure,
+                end.laplace_pressure, end.kinetic_energy, static_cast<unsigned long long>(run.step));
+}
+
+}  // namespace
+}  // namespace tfsph

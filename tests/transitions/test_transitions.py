@@ -1,0 +1,124 @@
+"""Codimension transitions end to end (§7.1), at reduced size:
+  marangoni  drops merge into a disk film (bulk -> film) at 1, 2 and 3 ranks: transfers happen,
+             the final states are bitwise equal, mass and momentum are unchanged by every transfer
+             (exactly) and so is the total surfactant amount, to round-off (bound below);
+  rupture    the punctured bubble (film -> bulk) at 1, 2 and 3 ranks: bitwise equal, mass and
+             momentum exact through the transfers;
+  restart    the marangoni run stopped between transfers and restarted (1 -> 3 ranks) ends
+             bitwise equal to the uninterrupted run.
+
+    /usr/bin/python3 tests/transitions/test_transitions.py SCENARIO WORKDIR
+"""
+import csv
+import glob
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "app"))
+from run_tfsph import SOURCE_DIR, Checks, run  # noqa: E402
+
+scenario, work = sys.argv[1], sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+t = Checks()
+digest_tool = os.path.join(SOURCE_DIR, "tools", "state_digest.py")
+
+MARANGONI = [os.path.join(SOURCE_DIR, "input", "marangoni_droplets.yaml"),
+             "-set", "scene.radius=0.06", "-set", "scene.drops.ring_radius=0.015", "-set", "scene.drops.height=0.004",
+             "-set", "scene.drops.radius=0.003", "-set", "scene.drops.speed=0.3", "-set", "run.end_time=0.03",
+             "-set", "run.frame_interval=0.01", "-set", "checkpoint.time_interval=0"]
+RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
+           "-set", "scene.film_particles=1200", "-set", "run.end_time=0.09", "-set", "run.frame_interval=0.03",
+           "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
+
+
+def digest(path):
+    out = subprocess.run(["/usr/bin/python3", digest_tool, path], capture_output=True, text=True)
+    return out.stdout.split()[0] if out.returncode == 0 and out.stdout else f"unreadable: {out.stderr}"
+
+
+def final_checkpoint(outdir):
+    files = sorted(glob.glob(os.path.join(outdir, "checkpoints", "checkpoint_*.h5")))
+    return files[-1] if files else None
+
+
+def rows(outdir):
+    with open(os.path.join(outdir, "diagnostics.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def leg(np, base, name, extra=()):
+    outdir = os.path.join(work, name)
+    rc, out, err, seconds = run(np, base + ["-set", f"run.output_dir={outdir}"] + list(extra), timeout=240)
+    t.check(rc == 0, f"{name}: run at {np} ranks", out + err)
+    print(f"{name}: {seconds:.1f} s", flush=True)
+    return outdir
+
+
+def conservation(outdir, direction, what):
+    r = rows(outdir)
+    last = r[-1]
+    transfers = float(last[f"transfers_{direction}"])
+    t.check(transfers > 0, f"{what}: {direction} transfers happen", f"{transfers}")
+    # ExactAccumulator sums are exact and 2m <-> m_b/2 is exact, so the totals do not move at all.
+    t.check(float(last["transfer_mass_error_kg"]) == 0.0, f"{what}: mass unchanged by the transfers",
+            last["transfer_mass_error_kg"])
+    t.check(float(last["transfer_momentum_error_kg_m_s"]) == 0.0, f"{what}: momentum unchanged by the transfers",
+            last["transfer_momentum_error_kg_m_s"])
+    # Surfactant: film -> bulk moves (V/h)Γ exactly; bulk -> film sets Γ = a/(V/h_s) and the film
+    # term is (V/h_s)Γ: two roundings, |error| <= 2^-52 |a| per merged particle. So the total error
+    # is at most 2^-52 × (amount moved) <= 2^-52 × transfers × max amount; the total amount bounds
+    # the amount moved, so 2^-52 × total is a valid bound per transfer step; allow it per transfer.
+    total = max(float(x["total_surfactant_amount_m2"]) for x in r)
+    bound = transfers * 2.0 ** -52 * total
+    err = float(last["transfer_surfactant_error_m2"])
+    t.check(err <= bound, f"{what}: surfactant amount kept by the transfers, {err:.3g} <= {bound:.3g} m²")
+    return transfers
+
+
+if scenario == "marangoni":
+    ref = leg(1, MARANGONI, "np1")
+    n = conservation(ref, "bulk_to_film", "marangoni")
+    print(f"bulk -> film transfers: {n:.0f}; surfactant error {rows(ref)[-1]['transfer_surfactant_error_m2']} m²")
+    ref_digest = digest(final_checkpoint(ref))
+    for np in (2, 3):
+        other = leg(np, MARANGONI, f"np{np}")
+        t.check(digest(final_checkpoint(other)) == ref_digest, f"marangoni at {np} ranks bitwise equal to 1 rank")
+elif scenario == "rupture":
+    ref = leg(1, RUPTURE, "np1")
+    n = conservation(ref, "film_to_bulk", "rupture")
+    print(f"film -> bulk transfers: {n:.0f}")
+    ref_digest = digest(final_checkpoint(ref))
+    for np in (2, 3):
+        other = leg(np, RUPTURE, f"np{np}")
+        t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture at {np} ranks bitwise equal to 1 rank")
+elif scenario == "restart":
+    ref = leg(1, MARANGONI, "ref")
+    ref_final = final_checkpoint(ref)
+    # Stop at step 30, after the first transfers and before the last ones (about steps 20-45).
+    outdir = os.path.join(work, "legs")
+    rc, out, err, _ = run(1, MARANGONI + ["-set", f"run.output_dir={outdir}", "-set", "run.max_steps=30"], timeout=240)
+    t.check(rc == 0, "first leg", out + err)
+    mid = os.path.join(outdir, "checkpoints", "checkpoint_000000030.h5")
+    t.check(os.path.exists(mid), "checkpoint at step 30 written")
+    with h5py.File(mid, "r") as f:
+        pending = len(f["bulk/id"])
+    with h5py.File(ref_final, "r") as f:
+        left = len(f["bulk/id"])
+    # The reduced deck starts with 4 drops × 7 = 28 bulk particles.
+    t.check(0 < pending < 28 and left < pending, "the first leg stops between transfers",
+            f"{pending} bulk particles at step 30, {left} at the end")
+    rc, out, err, _ = run(3, MARANGONI + ["-set", f"run.output_dir={outdir}", "-restart", "latest"], timeout=240)
+    t.check(rc == 0 and "restarted from" in out, "restart at 3 ranks", out + err)
+    final = final_checkpoint(outdir)
+    t.check(os.path.basename(final) == os.path.basename(ref_final), "restart ends at the same step", f"{final} {ref_final}")
+    t.check(digest(final) == digest(ref_final), "restarted run bitwise equal to the uninterrupted one")
+    t.check(rows(outdir)[-1]["transfers_bulk_to_film"] == rows(ref)[-1]["transfers_bulk_to_film"],
+            "transfer counter restored")
+else:
+    sys.exit(f"unknown scenario {scenario}")
+t.finish()
