@@ -134,6 +134,15 @@ class FilmSolver {
   // Fill the output-only fields thickness_nm = 2ĥ·1e9, area = V/h (colour is io's; the frame writer adds owner_rank).
   void fill_output_fields(StepContext& context);
 
+  // Codimension transitions (transitions/): a punctured bubble is open. Removes every bubble (no
+  // gas pressure from now on, particles' bubble = −1); remembered in save_state as
+  // "film.bubbles_opened", so a restart after the puncture does not expect gas constants.
+  void open_bubbles(StepContext& context);
+  bool bubbles_opened() const { return bubbles_opened_; }
+  // Collective. Film particles were added or removed outside the step (codimension transitions):
+  // recompute what the next step reads that is not state (h), as a restart does.
+  void refresh_after_particles_changed(StepContext& context);
+
   // Per-bubble gas state (refreshed by every step, stable_dt and diagnostics).
   const std::vector<BubbleGas>& bubbles() const { return bubbles_; }
   double spacing() const { return spacing_; }
@@ -174,6 +183,7 @@ class FilmSolver {
   std::vector<double> wall_phi_;  // wall_distances_at's cache (owned particles)
   double wall_phi_time_ = 0.0;
   bool wall_phi_valid_ = false;
+  bool bubbles_opened_ = false;
 };
 
 }  // namespace tfsph
