@@ -56,6 +56,7 @@ void Engine::rebuild(SpeciesState& st) {
   st.ghost_fresh[static_cast<size_t>(st.position)] = 1;
   {
     ScopedEvent e("NeighbourSearch");
+    st.neighbors = NeighborList{};  // free the old lists first: they are most of the memory
     st.neighbors = build_neighbor_list(st.particles.field(st.position), st.particles.n_owned(), st.particles.ids(), width);
   }
   const double* x = st.particles.data(st.position);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "film/film_forces_blocks.hpp"
 #include "film/film_operators.hpp"
 #include "geometry/vec3.hpp"
 #include "kernels/kernels2d.hpp"
@@ -19,13 +20,21 @@ void add_tangential_forces(const FilmForceInput& in, unsigned terms, double* acc
   const double* n = in.normal;
   const double* V = in.half_volume;
   const double* h = in.h;
+  const bool blocks = tangential_force_blocks_available();
   for (size_t i = 0; i < in.n_owned; ++i) {
     const double qi = pressure ? in.pressure[i] / (h[i] * h[i]) : 0.0;
     const double area_i = V[i] / h[i];
-    double f_pressure[3] = {0.0, 0.0, 0.0}, grad_gamma[3] = {0.0, 0.0, 0.0};
-    double f_viscous[3] = {0.0, 0.0, 0.0}, a_vortex[3] = {0.0, 0.0, 0.0};
+    // The first candidates four at a time where the CPU allows (film_forces_blocks.hpp: the
+    // same sums, bit for bit), the rest one by one.
+    TangentialForceSums sums;
+    std::span<const std::uint32_t> list = in.neighbors->of(i);
+    if (blocks) list = list.subspan(tangential_force_blocks(in, i, pressure, marangoni, viscous, vortical, list, sums));
+    double* f_pressure = sums.pressure;
+    double* grad_gamma = sums.grad_gamma;
+    double* f_viscous = sums.viscous;
+    double* a_vortex = sums.vortex;
     FilmPair pair;
-    for (std::uint32_t j : in.neighbors->of(i)) {
+    for (std::uint32_t j : list) {
       if (!film_pair(in.rule, &x[3 * i], &n[3 * i], &x[3 * j], &n[3 * j], pair)) continue;
       double grad[3];
       spiky_gradient(pair, H, grad);

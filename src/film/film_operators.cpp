@@ -2,22 +2,92 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "film/film_simd.hpp"
 
 namespace tfsph {
+
+namespace {
+
+#if TFSPH_FILM_SIMD
+// AVX2 blocks of four candidates (film_simd.hpp) for the loops below; each returns how many
+// candidates it took and adds their terms to `sum` in list order.
+
+TFSPH_AVX2 size_t divergence_blocks(const double* x, const double* normal, const double* area, const double* velocity,
+                                    std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
+                                    const double* ui, double& sum) {
+  const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
+  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
+  const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
+  size_t k = 0;
+  for (; k + 4 <= list.size(); k += 4) {
+    simd::Block b;
+    if (!simd::film_block(x, normal, &list[k], c, b)) continue;
+    __m256d rt[3], e[3];
+    const __m256d rt_len = simd::tangential(b.r, c.n, rt);
+    const __m256d len = simd::tangential(b.r, b.nj, e);  // unit_tangent(r, n_j)
+    const __m256d r_len = _mm256_sqrt_pd(simd::dot3(b.r, b.r));
+    int bits = b.bits & _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
+    bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
+    if (!bits) continue;
+    __m256d e1j[3], uj[3];
+    for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
+    simd::load3(velocity, b.j, uj);
+    const __m256d u_along = _mm256_sub_pd(simd::dot3(uj, e1j), _mm256_div_pd(simd::dot3(u, rt), rt_len));
+    const __m256d term = _mm256_mul_pd(_mm256_mul_pd(simd::gather(area, b.j), u_along), simd::spiky_derivative(rt_len, H, slope));
+    simd::add_lanes(sum, term, bits);
+  }
+  return k;
+}
+
+// Σ A_j (f_j − f_i) L_ij, or Σ A_j L_ij when f is null.
+TFSPH_AVX2 size_t laplacian_blocks(const double* x, const double* normal, const double* area, const double* f,
+                                   std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
+                                   double fi, double& sum) {
+  const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
+  const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), f_i = _mm256_set1_pd(fi);
+  size_t k = 0;
+  for (; k + 4 <= list.size(); k += 4) {
+    simd::Block b;
+    if (!simd::film_block(x, normal, &list[k], c, b)) continue;
+    __m256d rt[3];
+    const __m256d rt_len = simd::tangential(b.r, c.n, rt);
+    __m256d weight = simd::gather(area, b.j);
+    if (f) weight = _mm256_mul_pd(weight, _mm256_sub_pd(simd::gather(f, b.j), f_i));
+    const __m256d term = _mm256_mul_pd(weight, simd::laplacian_weight(rt_len, H, slope, floor));
+    simd::add_lanes(sum, term, b.bits);
+  }
+  return k;
+}
+#endif
+
+// A_j = V_j/h_j for every particle a pass can reach, evaluated once per particle rather than once
+// per pair (the same division, so the same bits).
+std::vector<double> particle_areas(size_t extent, const double* half_volume, const double* h) {
+  std::vector<double> area(extent);
+  for (size_t j = 0; j < extent; ++j) area[j] = half_volume[j] / h[j];
+  return area;
+}
+
+}  // namespace
 
 void symmetric_gradient(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                         const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
                         double* out) {
-  const double H = rule.support;
+  const FilmKernels kernel(rule.support);
+  // f_j/h_j² once per particle rather than once per pair (the same division, so the same bits).
+  std::vector<double> q(neighbor_extent(neighbors, n_owned));
+  for (size_t j = 0; j < q.size(); ++j) q[j] = f[j] / (h[j] * h[j]);
   for (size_t i = 0; i < n_owned; ++i) {
-    const double qi = f[i] / (h[i] * h[i]);
+    const double qi = q[i];
     double g[3] = {0.0, 0.0, 0.0};
     FilmPair pair;
     for (std::uint32_t j : neighbors.of(i)) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
       double grad[3];
-      spiky_gradient(pair, H, grad);
-      const double c = half_volume[j] * (qi + f[j] / (h[j] * h[j]));
+      kernel.spiky_gradient(pair, grad);
+      const double c = half_volume[j] * (qi + q[j]);
       for (int k = 0; k < 3; ++k) g[k] += c * grad[k];
     }
     for (int k = 0; k < 3; ++k) out[3 * i + k] = h[i] * g[k];
@@ -27,15 +97,16 @@ void symmetric_gradient(size_t n_owned, const double* x, const double* normal, c
 void difference_gradient(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                          const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
                          double* out) {
-  const double H = rule.support;
+  const FilmKernels kernel(rule.support);
+  const std::vector<double> area = particle_areas(neighbor_extent(neighbors, n_owned), half_volume, h);
   for (size_t i = 0; i < n_owned; ++i) {
     double g[3] = {0.0, 0.0, 0.0};
     FilmPair pair;
     for (std::uint32_t j : neighbors.of(i)) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
       double grad[3];
-      spiky_gradient(pair, H, grad);
-      const double c = half_volume[j] / h[j] * (f[j] - f[i]);
+      kernel.spiky_gradient(pair, grad);
+      const double c = area[j] * (f[j] - f[i]);
       for (int k = 0; k < 3; ++k) g[k] += c * grad[k];
     }
     for (int k = 0; k < 3; ++k) out[3 * i + k] = g[k];
@@ -76,12 +147,23 @@ void nominal_velocity_difference(const double* xi, const double* ni, const doubl
 void surface_divergence(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                         const double* h, const double* velocity, const NeighborList& neighbors,
                         const FilmNeighborRule& rule, double* divergence) {
-  const double H = rule.support;
+  const FilmKernels kernel(rule.support);
+  const size_t extent = neighbor_extent(neighbors, n_owned);
+  const std::vector<double> area = particle_areas(extent, half_volume, h);
+  [[maybe_unused]] const bool vector = simd::have_avx2();
   for (size_t i = 0; i < n_owned; ++i) {
     const double* ui = &velocity[3 * i];
     double sum = 0.0;
     FilmPair pair;
-    for (std::uint32_t j : neighbors.of(i)) {
+    std::span<const std::uint32_t> list = neighbors.of(i);
+#if TFSPH_FILM_SIMD
+    if (vector) {
+      simd::Centre c;
+      simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+      list = list.subspan(divergence_blocks(x, normal, area.data(), velocity, list, c, kernel, ui, sum));
+    }
+#endif
+    for (std::uint32_t j : list) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
       // ∇_s W_ij = W'(r~) ẽ1^i with ẽ1^i = r~_ij/|r~_ij|, so ũ_ij·∇_s W_ij needs only the ẽ1
       // coordinate of ũ_ij (eq. 17): (u_j·ẽ1^j − u_i·ẽ1^i) W'. The same value as
@@ -89,7 +171,7 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
       double e1j[3];
       if (!(pair.rt_len > 0.0) || !unit_tangent(pair.r, &normal[3 * j], e1j)) continue;
       const double u_along = (vec3::dot(&velocity[3 * j], e1j) - vec3::dot(ui, pair.rt) / pair.rt_len);
-      sum += half_volume[j] / h[j] * u_along * kernels::spiky2d_derivative(pair.rt_len, H);
+      sum += area[j] * u_along * kernel.spiky_derivative(pair.rt_len);
     }
     divergence[i] = sum;
   }
@@ -98,13 +180,24 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
 void surface_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                        const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
                        double* laplacian) {
-  const double H = rule.support;
+  const FilmKernels kernel(rule.support);
+  const size_t extent = neighbor_extent(neighbors, n_owned);
+  const std::vector<double> area = particle_areas(extent, half_volume, h);
+  [[maybe_unused]] const bool vector = simd::have_avx2();
   for (size_t i = 0; i < n_owned; ++i) {
     double sum = 0.0;
     FilmPair pair;
-    for (std::uint32_t j : neighbors.of(i)) {
+    std::span<const std::uint32_t> list = neighbors.of(i);
+#if TFSPH_FILM_SIMD
+    if (vector) {
+      simd::Centre c;
+      simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+      list = list.subspan(laplacian_blocks(x, normal, area.data(), f, list, c, kernel, f[i], sum));
+    }
+#endif
+    for (std::uint32_t j : list) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-      sum += half_volume[j] / h[j] * (f[j] - f[i]) * laplacian_weight(pair.rt_len, H);
+      sum += area[j] * (f[j] - f[i]) * kernel.laplacian_weight(pair.rt_len);
     }
     laplacian[i] = sum;
   }
@@ -112,14 +205,25 @@ void surface_laplacian(size_t n_owned, const double* x, const double* normal, co
 
 double laplacian_stiffness(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                            const double* h, const NeighborList& neighbors, const FilmNeighborRule& rule) {
-  const double H = rule.support;
+  const FilmKernels kernel(rule.support);
+  const size_t extent = neighbor_extent(neighbors, n_owned);
+  const std::vector<double> area = particle_areas(extent, half_volume, h);
+  [[maybe_unused]] const bool vector = simd::have_avx2();
   double largest = 0.0;
   for (size_t i = 0; i < n_owned; ++i) {
     double sum = 0.0;
     FilmPair pair;
-    for (std::uint32_t j : neighbors.of(i)) {
+    std::span<const std::uint32_t> list = neighbors.of(i);
+#if TFSPH_FILM_SIMD
+    if (vector) {
+      simd::Centre c;
+      simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+      list = list.subspan(laplacian_blocks(x, normal, area.data(), nullptr, list, c, kernel, 0.0, sum));
+    }
+#endif
+    for (std::uint32_t j : list) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-      sum += half_volume[j] / h[j] * laplacian_weight(pair.rt_len, H);
+      sum += area[j] * kernel.laplacian_weight(pair.rt_len);
     }
     largest = std::max(largest, sum);
   }

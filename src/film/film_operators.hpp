@@ -7,6 +7,8 @@
 // g_i = I (the authors' metric is ≈ I, reference-code.md §1.4; F1's curvature validation reports
 // the effect of g). r_ij = x_i − x_j and r~_ij = r_ij − (r_ij·n_i) n_i.
 #include <cstddef>
+#include <cstdint>
+#include <numbers>
 
 #include "film/film_neighbors.hpp"
 #include "geometry/local_frame.hpp"
@@ -55,6 +57,51 @@ inline void spiky_gradient(const FilmPair& pair, double H, double grad[3]) {
 // continuum: ∫ r² cos²θ · 2|W'|/r dA = 2 for a 2D-normalised W).
 inline double laplacian_weight(double rt_len, double H) {
   return -2.0 * kernels::spiky2d_derivative(rt_len, H) / (rt_len > kLaplacianFloor * H ? rt_len : kLaplacianFloor * H);
+}
+
+// The kernel factors of a pass with the H-only coefficients evaluated once: the same expressions
+// as kernels::spiky2d_derivative, kernels::quintic2d and laplacian_weight (so the same bits), with
+// the division by powers of H hoisted out of the neighbour loops.
+struct FilmKernels {
+  double H;
+  double spiky_slope_coefficient;  // −30/(π H⁵)
+  double quintic_coefficient;      // 63/(478 π H²)
+  double laplacian_floor;          // kLaplacianFloor H
+
+  explicit FilmKernels(double support)
+      : H(support),
+        spiky_slope_coefficient(-30.0 / (std::numbers::pi * support * support * support * support * support)),
+        quintic_coefficient(63.0 / (478.0 * std::numbers::pi * support * support)),
+        laplacian_floor(kLaplacianFloor * support) {}
+
+  double spiky_derivative(double r) const {
+    if (r >= H) return 0.0;
+    const double d = H - r;
+    return spiky_slope_coefficient * d * d;
+  }
+  double quintic(double r) const { return quintic_coefficient * kernels::detail::quintic_spline(r, H); }
+  double laplacian_weight(double rt_len) const {
+    return -2.0 * spiky_derivative(rt_len) / (rt_len > laplacian_floor ? rt_len : laplacian_floor);
+  }
+  void spiky_gradient(const FilmPair& pair, double grad[3]) const {
+    if (!(pair.rt_len > 0.0)) {
+      grad[0] = grad[1] = grad[2] = 0.0;
+      return;
+    }
+    const double s = spiky_derivative(pair.rt_len) / pair.rt_len;
+    grad[0] = s * pair.rt[0];
+    grad[1] = s * pair.rt[1];
+    grad[2] = s * pair.rt[2];
+  }
+};
+
+// 1 + the largest local index in the lists (at least n_owned): how far per-particle tables built
+// for a pass must reach into the ghosts.
+inline size_t neighbor_extent(const NeighborList& neighbors, size_t n_owned) {
+  std::uint32_t largest = 0;
+  for (std::uint32_t j : neighbors.index) largest = j > largest ? j : largest;
+  const size_t extent = neighbors.index.empty() ? 0 : static_cast<size_t>(largest) + 1;
+  return extent > n_owned ? extent : n_owned;
 }
 
 // Symmetric gradient of eq. (13): (∇_s f)_i = h_i Σ_j V_j (f_i/h_i² + f_j/h_j²) ∇_s W_ij.

@@ -17,6 +17,16 @@ void PlaneFitAccumulator::add(const double d[3], double weight) {
   second_[5] += weight * d[2] * d[2];
 }
 
+PlaneFitAccumulator PlaneFitAccumulator::from_sums(size_t count, double weight, const double first[3],
+                                                  const double second[6]) {
+  PlaneFitAccumulator fit;
+  fit.count_ = count;
+  fit.weight_ = weight;
+  for (int k = 0; k < 3; ++k) fit.first_[k] = first[k];
+  for (int k = 0; k < 6; ++k) fit.second_[k] = second[k];
+  return fit;
+}
+
 void PlaneFitAccumulator::centroid(double c[3]) const {
   for (int k = 0; k < 3; ++k) c[k] = weight_ > 0.0 ? first_[k] / weight_ : 0.0;
 }

@@ -12,6 +12,9 @@ namespace tfsph {
 class PlaneFitAccumulator {
  public:
   void add(const double d[3], double weight);
+  // An accumulator holding these sums, as add() leaves them (count points, Σ w, Σ w d, and
+  // Σ (w d_a) d_b in the order xx, xy, xz, yy, yz, zz), for loops that accumulate them themselves.
+  static PlaneFitAccumulator from_sums(size_t count, double weight, const double first[3], const double second[6]);
   size_t count() const { return count_; }
   double weight() const { return weight_; }
   // Unit normal of the best plane. Returns false (and leaves n alone) when the points do not

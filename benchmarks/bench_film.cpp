@@ -1,0 +1,163 @@
+// Film pass kernels on an evenly sampled sphere (the oscillating bubble's geometry), one rank:
+// each benchmark is one pass over all particles, reported per particle. The lists hold the
+// candidates within (1 + skin) H as the engine builds them. TFSPH_FILM_SIMD=0 in the environment
+// selects the scalar loops, so the two can be compared in one binary (results are bitwise equal).
+//   build/benchmarks/bench_film --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Arguments: particles, kernel radius in spacings.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "core/random.hpp"
+#include "film/curvature.hpp"
+#include "film/film_forces.hpp"
+#include "film/film_operators.hpp"
+#include "film/height.hpp"
+#include "film/normals.hpp"
+#include "film/transport.hpp"
+#include "geometry/analytic_surfaces.hpp"
+#include "neighbors/cell_list.hpp"
+
+using namespace tfsph;
+
+namespace {
+
+struct Film {
+  size_t n = 0;
+  std::vector<double> x, normal, velocity, V, h, mass, pressure, gamma, vorticity, surfactant;
+  std::vector<std::uint64_t> ids;
+  NeighborList list;
+  FilmNeighborRule rule{0.0, 0.2};
+};
+
+// One film per (particles, radius), kept between benchmarks.
+const Film& film(size_t n, double radius_spacings) {
+  static std::vector<std::pair<std::pair<size_t, double>, std::unique_ptr<Film>>> cache;
+  for (auto& c : cache)
+    if (c.first == std::make_pair(n, radius_spacings)) return *c.second;
+  auto f = std::make_unique<Film>();
+  const double centre[3] = {0.0, 0.0, 0.0};
+  SurfacePoints s = sample_sphere_even(n, 0.5, centre);
+  f->n = n;
+  f->x = s.position;
+  f->normal = s.normal;
+  const double dx = s.mean_spacing();
+  f->rule.support = radius_spacings * dx;
+  CounterRandom random(7);
+  // Positions jittered off the sphere by 1% of a spacing, as a running film is.
+  for (size_t i = 0; i < 3 * n; ++i) f->x[i] += 0.01 * dx * (random.uniform(i, 0, RandomStream::kTest, 0) - 0.5);
+  f->ids.resize(n);
+  f->velocity.resize(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    f->ids[i] = i;
+    for (int k = 0; k < 3; ++k) f->velocity[3 * i + k] = random.uniform(i, 0, RandomStream::kTest, 1 + k) - 0.5;
+  }
+  f->V.assign(n, 250e-9 * dx * dx);
+  f->mass.assign(n, 1000.0 * 250e-9 * dx * dx);
+  f->pressure.resize(n);
+  f->gamma.assign(n, 1e-5);
+  f->vorticity.resize(n);
+  f->surfactant.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    f->pressure[i] = random.uniform(i, 0, RandomStream::kTest, 4);
+    f->vorticity[i] = random.uniform(i, 0, RandomStream::kTest, 5) - 0.5;
+    f->surfactant[i] = random.uniform(i, 0, RandomStream::kTest, 6);
+  }
+  f->list = build_neighbor_list(f->x, n, f->ids, 1.25 * f->rule.support);
+  f->h.resize(n);
+  compute_numerical_height(n, f->x.data(), f->normal.data(), f->V.data(), f->list, f->rule, f->h.data());
+  cache.emplace_back(std::make_pair(n, radius_spacings), std::move(f));
+  return *cache.back().second;
+}
+
+template <class Pass>
+void run(benchmark::State& state, Pass pass) {
+  const Film& f = film(static_cast<size_t>(state.range(0)), static_cast<double>(state.range(1)));
+  std::vector<double> out(3 * f.n);
+  for (auto _ : state) {
+    pass(f, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * f.n));
+  state.counters["us_per_particle"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * f.n) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["candidates"] = static_cast<double>(f.list.total()) / static_cast<double>(f.n);
+}
+
+void BM_Height(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    compute_numerical_height(f.n, f.x.data(), f.normal.data(), f.V.data(), f.list, f.rule, out);
+  });
+}
+void BM_Frames(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    std::copy(f.normal.begin(), f.normal.end(), out);
+    compute_normals(f.n, f.x.data(), f.list, f.rule, out);
+  });
+}
+void BM_Divergence(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    surface_divergence(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(), f.list, f.rule, out);
+  });
+}
+void BM_KappaH(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    surface_laplacian(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.h.data(), f.list, f.rule, out);
+  });
+}
+void BM_Stiffness(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    out[0] = laplacian_stiffness(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule);
+  });
+}
+void BM_Curvature(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    compute_mean_curvature(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, out);
+  });
+}
+void BM_Diffusion(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    const DiffusedField fields[2] = {{f.surfactant.data(), 1e-5, out}, {f.vorticity.data(), 1e-5, out + f.n}};
+    diffuse_fields(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, 1e-3, fields);
+  });
+}
+void BM_Forces(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    FilmForceInput in;
+    in.n_owned = f.n;
+    in.x = f.x.data();
+    in.normal = f.normal.data();
+    in.velocity = f.velocity.data();
+    in.half_volume = f.V.data();
+    in.mass = f.mass.data();
+    in.h = f.h.data();
+    in.pressure = f.pressure.data();
+    in.gamma = f.gamma.data();
+    in.vorticity = f.vorticity.data();
+    in.neighbors = &f.list;
+    in.rule = f.rule;
+    in.viscosity = 1e-3;
+    in.vorticity_confinement = 1.0;
+    std::fill(out, out + 3 * f.n, 0.0);
+    add_tangential_forces(in, kPressureForce | kViscousForce | kVorticityForce, out);
+  });
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  b->Args({10000, 4})->Args({10000, 6})->Args({160000, 6})->Unit(benchmark::kMillisecond)->MinTime(0.5);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Height)->Apply(sizes);
+BENCHMARK(BM_Frames)->Apply(sizes);
+BENCHMARK(BM_Divergence)->Apply(sizes);
+BENCHMARK(BM_KappaH)->Apply(sizes);
+BENCHMARK(BM_Stiffness)->Apply(sizes);
+BENCHMARK(BM_Curvature)->Apply(sizes);
+BENCHMARK(BM_Diffusion)->Apply(sizes);
+BENCHMARK(BM_Forces)->Apply(sizes);
+
+BENCHMARK_MAIN();
