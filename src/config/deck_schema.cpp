@@ -91,7 +91,7 @@ std::vector<KeySpec> declare_schema() {
     real           ("run.max_speed",  "m/s", "100", "> 0", "", "a particle faster than this stops the run"),
     control(integer("run.verbosity",  "1", "[0, 2]", "0 quiet, 1 normal, 2 verbose")),
 
-    choice ("scene.type", {"kinematic", "bubble", "mesh_bubble", "flat_film", "disk_film", "rim_disk", "square_frame", "catenoid", "half_bubble", "bulk_block"}, kRequired, "scene that makes the initial particles"),
+    choice ("scene.type", {"kinematic", "bubble", "mesh_bubble", "flat_film", "disk_film", "rim_disk", "square_frame", "catenoid", "half_bubble", "hanging_hemisphere", "bulk_block"}, kRequired, "scene that makes the initial particles"),
     real   ("scene.radius",             "m", "1", "> 0", "R", "radius of the bubble, disk, circular rim, catenoid rims or half bubble"),
     vector3("scene.center",             "m", "[0, 0, 0]", "c", "centre of the bubble or disk"),
     integer("scene.film_particles",     "10000", ">= 0", "number of film particles"),
@@ -207,6 +207,7 @@ std::vector<KeySpec> declare_schema() {
     boolean("transitions.bulk_to_film",       "true", "bulk particles reaching the film become film particles"),
     real   ("transitions.curvature_threshold", "1/m", "0", ">= 0", "κ₀", "a film particle with |2κ_c| above this goes to the bulk; 0 switches the criterion off"),
     integer("transitions.min_neighbors",      "2", ">= 0", "a film particle with fewer film neighbours within the support H goes to the bulk (the paper's n_i < 2)"),
+    real   ("transitions.max_half_thickness", "m", "0", ">= 0", "h", "a film particle whose half-thickness h exceeds this goes to the bulk (the authors' dripping mode, Fig. 14); 0 switches the criterion off"),
     real   ("transitions.merge_radius",       "1", "2", "> 0", "", "a bulk particle merges with its nearest film particle within this many bulk spacings ..."),
     real   ("transitions.merge_distance",     "1", "0.5", "> 0", "", "... when its offset along that particle's normal is below this many bulk spacings (dimensionless)"),
     real   ("transitions.puncture.time",      "s", "-1", "", "", "time of the scripted puncture (Fig. 5); negative: none"),

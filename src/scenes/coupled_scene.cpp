@@ -94,7 +94,11 @@ class CoupledPhysics final : public Physics {
         p.data(f.bubble)[i] = bubble ? 0.0 : -1.0;
         double d2 = 0.0;
         for (int k = 0; k < 3; ++k) d2 += (scene_.position[3 * id + k] - scene_.centre[k]) * (scene_.position[3 * id + k] - scene_.centre[k]);
-        p.data(f.boundary)[i] = pinned_band_ > 0.0 && std::sqrt(d2) > radius_ - pinned_band_ ? 1.0 : 0.0;
+        // Rim scenes carry their rim flags (fixed to a solid of `boundaries`); else the pinned band.
+        p.data(f.boundary)[i] = scene_.boundary[id] != 0.0 ? scene_.boundary[id]
+                                : pinned_band_ > 0.0 && std::sqrt(d2) > radius_ - pinned_band_ ? 1.0 : 0.0;
+        p.data(f.mass)[i] = scene_.mass[id];
+        p.data(f.h_adv)[i] = scene_.h_adv[id];
       }
     }
     ParticleSet& p = context.particles(kBulk);

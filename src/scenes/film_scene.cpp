@@ -119,6 +119,8 @@ FilmSceneParticles make_film_scene_particles(const Deck& deck) {
     make_catenoid(deck, s);
   } else if (type == "half_bubble") {
     make_half_bubble(deck, s);
+  } else if (type == "hanging_hemisphere") {
+    make_hanging_hemisphere(deck, s);
   } else {
     throw Error(deck.origin("scene.type") + ": unknown film scene '" + type + "'");
   }

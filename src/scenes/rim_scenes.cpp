@@ -263,4 +263,33 @@ void make_half_bubble(const Deck& deck, FilmSceneParticles& s) {
   apply_perlin_perturbation(deck, s);
 }
 
+void make_hanging_hemisphere(const Deck& deck, FilmSceneParticles& s) {
+  // The lower hemisphere (along −scene.axis) of a sphere of radius R about scene.center, hanging
+  // from a circular rim on its equator (Fig. 14, dripping): particles within Δx/2 of the equator
+  // and above it (scene.rim_rows − 1 more rows) are fixed to solid 0. An open film: no gas.
+  const Frame fr = scene_frame(deck);
+  const Vec c = deck.vector3("scene.center");
+  const double R = deck.real("scene.radius"), h0 = deck.real("film.rest_half_thickness");
+  const double dx = scene_spacing(deck, 2 * kPi * R * R);  // film_particles counts the hemisphere
+  const auto n_sphere = static_cast<size_t>(std::llround(4 * kPi * R * R / (dx * dx)));
+  if (n_sphere < 80) throw Error(deck.origin("scene.film_particles") + ": hanging_hemisphere needs at least 40 particles");
+  const double origin[3] = {0, 0, 0};
+  const SurfacePoints sphere = sample_sphere_even(n_sphere, 1.0, origin);
+  const double volume = h0 * 4 * kPi * R * R / static_cast<double>(n_sphere);
+  const double band = (static_cast<double>(deck.integer("scene.rim_rows")) - 0.5) * dx;
+  for (size_t i = 0; i < sphere.size(); ++i) {
+    const double* p = &sphere.position[3 * i];  // unit sphere, pole along z
+    const Vec radial = add({0, 0, 0}, fr.e1, p[0], fr.e2, p[1], fr.n, p[2]);
+    const double height = R * p[2];             // above the rim's plane
+    if (height > band) continue;
+    const double rim = height > -0.5 * dx ? 1.0 : 0.0;
+    s.add(add(c, radial, R, {0, 0, 0}, 0), radial, volume, {0, 0, 0}, rim);
+  }
+  check_solid(deck, 0, SolidType::kCircularRim, "circular_rim", c, fr.n, R);
+  s.spacing = std::sqrt(4 * kPi * R * R / static_cast<double>(n_sphere));
+  s.closed = false;
+  s.centre = c;
+  apply_perlin_perturbation(deck, s);
+}
+
 }  // namespace tfsph

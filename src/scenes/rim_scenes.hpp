@@ -24,6 +24,10 @@
 //                 closed surface, so the centroid pyramid sum of film/bubble_gas (§7.2) gives the
 //                 hemisphere's volume plus a constant, and the Laplace jump 4γ/R comes out right.
 //                 Without it the sum misses the base disk (πR³/2 instead of 2πR³/3).
+//   hanging_hemisphere  the lower hemisphere (along −scene.axis) of radius R about scene.center,
+//                 sampled like half_bubble, hanging from a circular rim (solid 0) on its equator:
+//                 particles within Δx/2 below the equator and above it are rim particles. Open film
+//                 (no gas); the dripping scene (Fig. 14).
 // All scenes: optional Perlin-noise perturbation of V and m (scene.perlin.*), jitter of the fluid
 // particles (scene.jitter, lattice scenes), Δx = scene.spacing or from scene.film_particles.
 #include "config/deck.hpp"
@@ -35,6 +39,7 @@ void make_rim_disk(const Deck& deck, FilmSceneParticles& s);
 void make_square_frame(const Deck& deck, FilmSceneParticles& s);
 void make_catenoid(const Deck& deck, FilmSceneParticles& s);
 void make_half_bubble(const Deck& deck, FilmSceneParticles& s);
+void make_hanging_hemisphere(const Deck& deck, FilmSceneParticles& s);
 
 // Multiply V by 1 + A_V n_V(f x) and set m = ρV (1 + A_ρ n_ρ(f x)) with two independent Perlin
 // noises of the run seed (channels 0 and 1). No-op when both amplitudes are 0.

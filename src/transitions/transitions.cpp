@@ -23,6 +23,7 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
   p.bulk_to_film = deck.boolean("transitions.bulk_to_film");
   p.curvature_threshold = deck.real("transitions.curvature_threshold");
   p.min_neighbors = static_cast<int>(deck.integer("transitions.min_neighbors"));
+  p.max_half_thickness = deck.real("transitions.max_half_thickness");
   p.merge_radius = deck.real("transitions.merge_radius");
   p.merge_distance = deck.real("transitions.merge_distance");
   p.puncture.time = deck.real("transitions.puncture.time");
@@ -38,10 +39,15 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
 
 void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, const double* two_kappa_c,
                        const double* boundary, const NeighborList& neighbors, const FilmNeighborRule& rule,
-                       double curvature_threshold, int min_neighbors, std::vector<char>& out) {
+                       double curvature_threshold, int min_neighbors, std::vector<char>& out,
+                       const double* h, double max_half_thickness) {
   out.assign(n_owned, 0);
   for (size_t i = 0; i < n_owned; ++i) {
     if (boundary[i] != 0.0) continue;
+    if (h != nullptr && max_half_thickness > 0.0 && h[i] > max_half_thickness) {
+      out[i] = 1;
+      continue;
+    }
     if (curvature_threshold > 0.0 && std::fabs(two_kappa_c[i]) > curvature_threshold) {
       out[i] = 1;
       continue;
@@ -179,7 +185,7 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
   if (params.film_to_bulk)
     mark_film_to_bulk(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.two_kappa_c), F.data(ff.boundary),
                       context.neighbors(kFilm), film.neighbor_rule(), params.curvature_threshold, params.min_neighbors,
-                      leave);
+                      leave, F.data(ff.h), params.max_half_thickness);
   if (puncture_now) {
     std::vector<char> punctured;
     puncture_film(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.boundary), params.puncture,

@@ -4,7 +4,9 @@
 // Film → bulk: an owned, non-rim film particle i goes to the bulk solver when |2κ_c,i| > κ0
 // (transitions.curvature_threshold; the paper's κ_c > κ0, taken on |2κ_c| so a sharp fold of
 // either sign counts) or when it has fewer than transitions.min_neighbors film neighbours
-// (film/film_neighbors.hpp rule) within the support H. The bulk particle keeps the id, x and u,
+// (film/film_neighbors.hpp rule) within the support H, or, when transitions.max_half_thickness
+// > 0, when its half-thickness h exceeds it (the authors' dripping mode: gravity drains the film
+// into a thick pendant drop at the bottom, which leaves as bulk). The bulk particle keeps the id, x and u,
 // takes the whole mass 2m (film particles carry the half mass), the surfactant amount (V/h)Γ [m²]
 // and thickness_nm = 2ĥ·1e9 (for colour).
 // Bulk → film: an owned bulk particle b whose nearest film particle s (ties: lower id) within
@@ -43,6 +45,7 @@ struct TransitionParams {
   bool bulk_to_film = true;
   double curvature_threshold = 0.0;  // κ0 [1/m]; 0 switches the curvature criterion off
   int min_neighbors = 2;             // film neighbours within H; fewer → bulk
+  double max_half_thickness = 0.0;   // [m]; h above it → bulk (the authors' dripping mode); 0: off
   double merge_radius = 2.0;         // bulk spacings
   double merge_distance = 0.5;       // bulk spacings
   Puncture puncture;
@@ -53,9 +56,11 @@ TransitionParams transition_params_from_deck(const Deck& deck);
 // --- plain functions --------------------------------------------------------------------------
 
 // out[i] = 1 when owned film particle i meets the film → bulk criteria (rim particles never do).
+// h/max_half_thickness: optional thickness criterion h_i > max_half_thickness (off when 0 or null).
 void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, const double* two_kappa_c,
                        const double* boundary, const NeighborList& neighbors, const FilmNeighborRule& rule,
-                       double curvature_threshold, int min_neighbors, std::vector<char>& out);
+                       double curvature_threshold, int min_neighbors, std::vector<char>& out,
+                       const double* h = nullptr, double max_half_thickness = 0.0);
 
 // target[b] = local film index of the nearest film particle s (ties: lower id) in cross[b] that
 // passes the merge test of bulk particle b, or −1. cross: bulk → film candidates within the merge

@@ -71,7 +71,7 @@ const std::vector<BadDeck> kBadDecks = {
   {"list of strings with a map inside", kHead + "output:\n  frame_fields: [h, {a: 1}]\n", {},
    "deck.yaml:5:21: 'output.frame_fields[1]' expects a string, got a map"},
   {"choice, with suggestion", "schema_version: 1\nrun:\n  end_time: 1\nscene:\n  type: bubbel\n", {},
-   "deck.yaml:5:9: 'scene.type' expects one of kinematic, bubble, mesh_bubble, flat_film, disk_film, rim_disk, square_frame, catenoid, half_bubble, bulk_block; got 'bubbel' "
+   "deck.yaml:5:9: 'scene.type' expects one of kinematic, bubble, mesh_bubble, flat_film, disk_film, rim_disk, square_frame, catenoid, half_bubble, hanging_hemisphere, bulk_block; got 'bubbel' "
    "(did you mean 'bubble'?)"},
   {"choice, nothing close", kHead + "output:\n  colour: {clipping: none}\n", {},
    "deck.yaml:5:22: 'output.colour.clipping' expects one of colorpy, clamp; got 'none'"},
@@ -111,7 +111,7 @@ const std::vector<BadDeck> kBadDecks = {
    "deck.yaml: missing required key 'run.end_time' (end of the simulation, s)"},
   {"missing required choice", "schema_version: 1\nrun: {end_time: 1}\n", {},
    "deck.yaml: missing required key 'scene.type' (scene that makes the initial particles: one of kinematic, bubble, "
-   "mesh_bubble, flat_film, disk_film, rim_disk, square_frame, catenoid, half_bubble, bulk_block)"},
+   "mesh_bubble, flat_film, disk_film, rim_disk, square_frame, catenoid, half_bubble, hanging_hemisphere, bulk_block)"},
   {"duplicate key", kHead + "film:\n  density: 1000\n  gamma0: 0.07\n  density: 900\n", {},
    "deck.yaml:7:3: duplicate key 'density' in 'film' (first at line 5)"},
   {"duplicate section", kHead + "scene: {type: flat_film}\n", {},

@@ -1,4 +1,4 @@
-// The transition rules as plain functions: film → bulk criteria, the nearest merge target with
+// The transition rules as plain functions: film → bulk criteria (neighbours, curvature, thickness), the nearest merge target with
 // ties to the lower id and the approach test, the puncture, and exactness of 2m <-> m_b/2.
 #include <gtest/gtest.h>
 
@@ -50,6 +50,25 @@ TEST(TransitionRules, FilmToBulkByNeighboursAndCurvature) {
   p.n[3 * 1 + 2] = -1.0;
   mark_film_to_bulk(n, p.x.data(), p.n.data(), p.kappa.data(), p.boundary.data(), p.list, {1.1, 0.2}, 0.0, 2, out);
   EXPECT_EQ(out[0], 1);
+}
+
+TEST(TransitionRules, FilmToBulkByThickness) {
+  // The dripping mode: h > max_half_thickness goes (strictly above; equal stays), rims never,
+  // and 0 switches the criterion off.
+  Patch p = patch();
+  const size_t n = p.kappa.size();
+  std::vector<double> h(n, 1e-6);
+  h[7] = 2.6e-6;
+  h[8] = 2.5e-6;
+  h[3] = 9e-6;
+  p.boundary[3] = 1.0;
+  std::vector<char> out;
+  mark_film_to_bulk(n, p.x.data(), p.n.data(), p.kappa.data(), p.boundary.data(), p.list, {1.5, 0.2}, 0.0, 2, out,
+                    h.data(), 2.5e-6);
+  for (size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], (i == 7 || i == 25) ? 1 : 0) << i;
+  mark_film_to_bulk(n, p.x.data(), p.n.data(), p.kappa.data(), p.boundary.data(), p.list, {1.5, 0.2}, 0.0, 2, out,
+                    h.data(), 0.0);
+  for (size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], i == 25 ? 1 : 0) << i;
 }
 
 TEST(TransitionRules, MergeTakesTheNearestWithTiesToTheLowerId) {

@@ -4,6 +4,9 @@
              (exactly) and so is the total surfactant amount, to round-off (bound below);
   rupture    the punctured bubble (film -> bulk) at 1, 2 and 3 ranks: bitwise equal, mass and
              momentum exact through the transfers;
+  dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
+             criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
+             stay film, total mass of both species is exactly constant, bitwise equal;
   restart    the marangoni run stopped between transfers and restarted (1 -> 3 ranks) ends
              bitwise equal to the uninterrupted run.
 
@@ -34,6 +37,10 @@ MARANGONI = [os.path.join(SOURCE_DIR, "input", "marangoni_droplets.yaml"),
 RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "scene.film_particles=1200", "-set", "run.end_time=0.09", "-set", "run.frame_interval=0.03",
            "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
+
+DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
+            "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
+            "-set", "checkpoint.time_interval=0", "-set", "film.reseeding.enabled=false"]  # reseeding adds mass
 
 
 def digest(path):
@@ -96,6 +103,29 @@ elif scenario == "rupture":
     for np in (2, 3):
         other = leg(np, RUPTURE, f"np{np}")
         t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture at {np} ranks bitwise equal to 1 rank")
+elif scenario == "dripping":
+    ref = leg(1, DRIPPING, "np1")
+    n = conservation(ref, "film_to_bulk", "dripping")
+    r = rows(ref)
+    # ExactAccumulator: the total of film 2m plus bulk m is the same double in every row.
+    t.check(len({x["total_mass_kg"] for x in r}) == 1, "dripping: total mass of film + bulk constant in every frame",
+            str(sorted({x["total_mass_kg"] for x in r})))
+    with h5py.File(final_checkpoint(ref), "r") as f:
+        rim = int((f["film/boundary"][:] != 0).sum())
+        film, bulk = len(f["film/id"]), len(f["bulk/id"])
+        zb = f["bulk/position"][:, 2]
+        zf = f["film/position"][:, 2]
+    with h5py.File(os.path.join(ref, "frames", "frame_000000.h5"), "r") as f:
+        rim0 = int((f["film/boundary"][:] != 0).sum())
+    t.check(rim == rim0 and rim > 0, f"dripping: the {rim0} rim particles stay film", f"{rim} at the end")
+    # The thickness criterion marks the drained bottom: the bulk particles sit in the lowest tenth
+    # of the film's height range, not at the rim.
+    t.check(bulk == n and zb.max() < zf.min() + 0.1 * (zf.max() - zf.min()),
+            "dripping: the transferred particles come from the film's bottom",
+            f"bulk z in [{zb.min():.3f}, {zb.max():.3f}], film z in [{zf.min():.3f}, {zf.max():.3f}]")
+    print(f"film -> bulk transfers: {n:.0f} of {film + bulk} particles")
+    other = leg(2, DRIPPING, "np2")
+    t.check(digest(final_checkpoint(other)) == digest(final_checkpoint(ref)), "dripping at 2 ranks bitwise equal to 1 rank")
 elif scenario == "restart":
     ref = leg(1, MARANGONI, "ref")
     ref_final = final_checkpoint(ref)
