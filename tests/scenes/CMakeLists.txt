@@ -5,3 +5,8 @@ add_test(NAME scenes_catenoid_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_catenoid_run.py ${CMAKE_CURRENT_BINARY_DIR}/catenoid_run)
 set_tests_properties(scenes_catenoid_run PROPERTIES TIMEOUT 300 PROCESSORS 2
   ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
+# Each rim deck 1000 steps at reduced size on 2 ranks: no film particle inside a rim, frame or plane.
+add_test(NAME scenes_rim_no_crossing
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rim_no_crossing.py ${CMAKE_CURRENT_BINARY_DIR}/rim_no_crossing)
+set_tests_properties(scenes_rim_no_crossing PROPERTIES TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
