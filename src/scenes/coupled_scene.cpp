@@ -53,7 +53,7 @@ class CoupledPhysics final : public Physics {
         scene_(make_film_scene_particles(deck)),
         drops_(drop_particle_positions(deck)),
         params_(transition_params_from_deck(deck)),
-        colour_(colour_settings(deck)),
+        colour_(colour_settings_from_deck(deck)),
         bulk_spacing_(deck.real("scene.bulk.spacing")),
         skin_(deck.real("parallel.skin")),
         drop_speed_(deck.real("scene.drops.speed")),
@@ -220,17 +220,6 @@ class CoupledPhysics final : public Physics {
   void load_state(const PhysicsState& state) override { restored_ = state; }
 
  private:
-  static ColourSettings colour_settings(const Deck& deck) {
-    ColourSettings s;
-    s.exposure = deck.real("output.colour.exposure");
-    s.clip = parse_clip_mode(deck.string("output.colour.clipping"));
-    s.n_film = deck.real("output.colour.n_film");
-    s.n_out = deck.real("output.colour.n_out");
-    s.incidence_deg = deck.real("output.colour.incidence_angle");
-    validate_colour_settings(s);
-    return s;
-  }
-
   FilmSolver film_;
   BulkSolver bulk_;
   FilmSceneParticles scene_;

@@ -132,7 +132,7 @@ namespace {
 class FilmScenePhysics final : public Physics {
  public:
   explicit FilmScenePhysics(const Deck& deck)
-      : solver_(deck), scene_(make_film_scene_particles(deck)), colour_(colour_settings(deck)) {}
+      : solver_(deck), scene_(make_film_scene_particles(deck)), colour_(colour_settings_from_deck(deck)) {}
 
   bool uses_species(Species s) const override { return s == Species::kFilm; }
   void declare_fields(Species, FieldRegistry& registry) override { solver_.declare_fields(registry); }
@@ -195,17 +195,6 @@ class FilmScenePhysics final : public Physics {
   void load_state(const PhysicsState& state) override { restored_state_ = state; }
 
  private:
-  static ColourSettings colour_settings(const Deck& deck) {
-    ColourSettings s;
-    s.exposure = deck.real("output.colour.exposure");
-    s.clip = parse_clip_mode(deck.string("output.colour.clipping"));
-    s.n_film = deck.real("output.colour.n_film");
-    s.n_out = deck.real("output.colour.n_out");
-    s.incidence_deg = deck.real("output.colour.incidence_angle");
-    validate_colour_settings(s);
-    return s;
-  }
-
   FilmSolver solver_;
   FilmSceneParticles scene_;
   ColourTable colour_;
@@ -213,6 +202,17 @@ class FilmScenePhysics final : public Physics {
 };
 
 }  // namespace
+
+ColourSettings colour_settings_from_deck(const Deck& deck) {
+  ColourSettings s;
+  s.exposure = deck.real("output.colour.exposure");
+  s.clip = parse_clip_mode(deck.string("output.colour.clipping"));
+  s.n_film = deck.real("output.colour.n_film");
+  s.n_out = deck.real("output.colour.n_out");
+  s.incidence_deg = deck.real("output.colour.incidence_angle");
+  validate_colour_settings(s);
+  return s;
+}
 
 std::unique_ptr<Physics> make_film_scene(const Deck& deck) { return std::make_unique<FilmScenePhysics>(deck); }
 

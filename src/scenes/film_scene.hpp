@@ -20,10 +20,14 @@
 
 #include "config/deck.hpp"
 #include "engine/physics.hpp"
+#include "io/interference_colour.hpp"
 
 namespace tfsph {
 
 std::unique_ptr<Physics> make_film_scene(const Deck& deck);
+
+// The output.colour.* keys as the interference-colour settings (io/interference_colour.hpp).
+ColourSettings colour_settings_from_deck(const Deck& deck);
 
 // The initial particles of a film scene on every rank (the same list everywhere, in id order).
 struct FilmSceneParticles {
