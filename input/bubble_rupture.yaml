@@ -8,7 +8,7 @@
 #   mpirun -n 2 build/tfsph input/bubble_rupture.yaml
 schema_version: 1
 run:
-  end_time: 1.0             # s: the edge travels 0.2 m at the Taylor–Culick speed
+  end_time: 1.6             # s: the edge travels 0.3 m at the Taylor–Culick speed
   frame_interval: 0.02      # s
   cfl: 0.1
   seed: 2021
@@ -17,10 +17,9 @@ scene:
   radius: 0.5               # m
   film_particles: 4000      # spacing 2.8 cm
   bulk:
-    # Bulk spacing: sets the bulk kernel radius (2.3 × 8 mm). A film particle carries
-    # 2ρh0·4πR²/N = 3.9e-7 kg, far less than a bulk lattice particle (ρΔx³ = 5e-4 kg), so the
-    # fragments are sparse and fly nearly ballistically, as the film's mass per area is tiny.
-    spacing: 0.008          # m
+    # Bulk spacing: sets the bulk kernel radius 2.3 × 12 mm = 2.8 cm ≈ the film spacing, so the
+    # particles shed side by side along the rim see each other and cohere into droplets.
+    spacing: 0.012          # m
 film:
   density: 1000.0           # kg/m³
   viscosity: 1.0e-3         # Pa·s
@@ -42,7 +41,10 @@ film:
     radius: 0.05            # m
   edge_tension: true        # the free-edge pull 2γ (Taylor–Culick), not in the paper; false: the paper's model
 bulk:
-  density: 1000.0           # kg/m³
+  # ρ0 = 2m/Δx_b³ (docs/validation/bulk.md, the coupled decks' convention): a film particle
+  # carries 2m = 2ρh0·4πR²/N = 3.9e-7 kg, which fills one bulk lattice cell of 12 mm at 0.23 kg/m³.
+  # With 1000 kg/m³ the fragments' cohesion (∝ 1/(ρ0 ρ)) vanishes and they fly apart singly.
+  density: 0.23             # kg/m³
   sound_speed: 1.0          # m/s: 5× the fastest flow (the fragments barely touch)
   viscosity: 1.0e-3         # Pa·s
   surface_tension: 1.0e-5   # N/m, the film's
@@ -55,6 +57,11 @@ transitions:
   # undisturbed film never reaches it, the hole's curled edge does (docs/validation/rupture.md).
   curvature_threshold: 40.0 # 1/m
   min_neighbors: 2
+  # The rim: with edge tension the edge gathers the film it sweeps into a thicker rim, h up to
+  # 1.4–1.6× the film's mean h by 0.8–1 s, while the whole opened film also thickens as it contracts
+  # (mean h 1.36 h0 at 1 s, 2.2 h0 at 1.5 s), so an absolute h limit (max_half_thickness) would take
+  # the whole film at once. 1.25× the mean: shedding starts at 0.54 s, 163 rim particles by 1.6 s.
+  max_thickness_ratio: 1.25
   puncture:
     time: 0.05              # s
     center: [0.5, 0.0, 0.0] # m, the +x pole

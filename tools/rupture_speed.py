@@ -8,6 +8,11 @@ the k-th smallest polar angle θ of the film particles about d (k = --rank, defa
 stray particles do not set it). The edge's arc distance from the puncture point is s = R θ, with R
 the mean distance of the film particles from c in frame 0. A least-squares line through s(t) over
 [--t0, --t1] gives the retraction speed, compared with Taylor–Culick v = √(2γ/(ρ·2h0)).
+With --refit the centre c(t) and radius R(t) are those of a least-squares sphere through each
+frame's film particles, θ is taken about c(t) along the same axis d, and the speed is
+mean(R)·dθ/dt over the window (θ fitted by a line): the edge's speed relative to the film. The
+opened bubble shrinks as a whole under its tension (R from 0.5 to 0.32 m by 1.6 s) while a
+material point keeps its θ, so the frame-0 arc R0·θ overstates the edge speed more and more.
 
   /usr/bin/python3 tools/rupture_speed.py OUT [--t0 T] [--t1 T] [--plot out.png] [--csv out.csv]
 """
@@ -40,6 +45,7 @@ def main():
     ap.add_argument("--plot", default=None)
     ap.add_argument("--csv", default=None)
     ap.add_argument("--label", default="")
+    ap.add_argument("--refit", action="store_true", help="sphere fitted to each frame's film (see above)")
     args = ap.parse_args()
 
     with open(os.path.join(args.out, "deck.resolved.yaml")) as f:
@@ -54,7 +60,7 @@ def main():
     frames = sorted(glob.glob(os.path.join(args.out, "frames", "frame_*.h5")))
     if not frames:
         sys.exit(f"no frames in {args.out}/frames")
-    times, arcs, counts = [], [], []
+    times, arcs, counts, thetas, radii = [], [], [], [], []
     c = R = d = None
     for path in frames:
         with h5py.File(path, "r") as f:
@@ -64,12 +70,21 @@ def main():
             c = x.mean(axis=0)
             R = float(np.linalg.norm(x - c, axis=1).mean())
             d = (centre_p - c) / np.linalg.norm(centre_p - c)
-        r = x - c
+        cc, RR = c, R
+        if args.refit:
+            # |x|² = 2 c·x + (R² − |c|²), linear in (c, R² − |c|²)
+            A = np.column_stack([2.0 * x, np.ones(len(x))])
+            sol = np.linalg.lstsq(A, (x * x).sum(axis=1), rcond=None)[0]
+            cc = sol[:3]
+            RR = float(np.sqrt(sol[3] + cc @ cc))
+        r = x - cc
         cos = np.clip(r @ d / np.linalg.norm(r, axis=1), -1.0, 1.0)
         theta = np.sort(np.arccos(cos))
         k = min(args.rank, len(theta)) - 1
         times.append(t)
-        arcs.append(R * theta[k])
+        arcs.append(RR * theta[k])
+        thetas.append(theta[k])
+        radii.append(RR)
         counts.append(len(x))
     times, arcs = np.array(times), np.array(arcs)
     t0 = args.t0 if args.t0 is not None else t_p + 0.1
@@ -78,6 +93,10 @@ def main():
     if sel.sum() < 2:
         sys.exit(f"fewer than 2 frames in the fit window [{t0}, {t1}] s")
     slope, intercept = np.polyfit(times[sel], arcs[sel], 1)
+    if args.refit:
+        omega = np.polyfit(times[sel], np.array(thetas)[sel], 1)[0]
+        slope = omega * float(np.mean(np.array(radii)[sel]))
+        intercept = float(np.mean(arcs[sel] - slope * times[sel]))
     print(f"frames {len(frames)}, R = {R:.4g} m, puncture at t = {t_p} s")
     print(f"fit window [{t0:.3g}, {t1:.3g}] s over {sel.sum()} frames")
     print(f"retraction speed {slope:.4g} m/s; Taylor-Culick sqrt(2 gamma/(rho 2 h0)) = {v_tc:.4g} m/s; ratio {slope / v_tc:.3f}")

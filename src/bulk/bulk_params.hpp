@@ -36,7 +36,7 @@ struct BulkParams {
   double surface_tension = 0.072;        // γ [N/m]
   double surface_tension_calibration = 0.49; // s (dimensionless), see above
   double curvature_weight = 0.005;       // w_c (dimensionless), Akinci's curvature term
-  double adhesion = 0.0;                 // Akinci adhesion β (dimensionless, relative to γ_A); for solids/rims, not used yet
+  double adhesion = 0.0;                 // Akinci adhesion β (dimensionless, relative to γ_A) to the solids (bulk_adhesion.hpp)
   double kernel_radius = 2.3;            // support H in particle spacings
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // m/s²
   double cfl = 0.1;                      // C of the time-step rule (run.cfl)

@@ -116,7 +116,7 @@ std::vector<Pass> BulkSolver::step_passes(double dt, double time, std::uint64_t 
   std::vector<FieldId> force_reads = {f.position, f.mass, f.density, f.pressure};
   if (params_.viscosity != 0.0) force_reads.push_back(f.velocity);
   if (params_.surface_tension != 0.0 && params_.curvature_weight != 0.0) force_reads.push_back(f.normal);
-  passes.push_back({"BulkForces", kBulk, force_reads, {f.acceleration}, [this](StepContext& c) { run_forces(c); }});
+  passes.push_back({"BulkForces", kBulk, force_reads, {f.acceleration}, [this, time](StepContext& c) { run_forces(c, time); }});
   // Integrate moves the particles and tells the engine by positions_moved().
   passes.push_back({"BulkIntegrate", kBulk, {}, {f.velocity},
                     [this, dt, time](StepContext& c) { run_integrate(c, dt, time); }});
@@ -146,7 +146,7 @@ void BulkSolver::run_normals(StepContext& context) {
                        context.neighbors(kBulk), support_radius(), ps.data(fields_.normal));
 }
 
-void BulkSolver::run_forces(StepContext& context) {
+void BulkSolver::run_forces(StepContext& context, double time) {
   ParticleSet& ps = context.particles(kBulk);
   const size_t n = ps.n_owned();
   double* a = ps.data(fields_.acceleration);
@@ -167,6 +167,12 @@ void BulkSolver::run_forces(StepContext& context) {
   in.curvature_weight = params_.curvature_weight;
   add_bulk_forces(in, kBulkPressureForce | kBulkViscousForce | kBulkCohesionForce | kBulkCurvatureForce, a);
   add_bulk_gravity(n, params_.gravity.data(), a);
+  // Adhesion to the solids (Akinci et al. 2013 eq. 6), β relative to γ_A: a = −β γ_A ρ0 g(φ) n.
+  if (params_.adhesion > 0.0 && in.gamma_akinci != 0.0 && !solids_.empty()) {
+    if (adhesion_tables_.size() != solids_.size() || adhesion_tables_.front().support() != in.H)
+      adhesion_tables_ = make_adhesion_tables(solids_, in.H);
+    add_solid_adhesion(n, in.x, solids_, adhesion_tables_, time, params_.adhesion * in.gamma_akinci * params_.density, a);
+  }
 }
 
 void BulkSolver::run_integrate(StepContext& context, double dt, double time) {

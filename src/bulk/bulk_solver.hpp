@@ -10,7 +10,8 @@
 //   loop: dt = min(solver.stable_dt(context), frame remainder); solver.advance(context, dt, t, step);
 //
 // One step (ρ, p, n are those of the current positions, from the end of the last step or setup):
-//   BulkForces     reads x u m ρ p n   writes a      (pressure, viscosity, cohesion, curvature, g)
+//   BulkForces     reads x u m ρ p n   writes a      (pressure, viscosity, cohesion, curvature, g,
+//                                                    adhesion to the solids: bulk_adhesion.hpp)
 //   BulkIntegrate  (local, speed check) writes u, x  (symplectic Euler; solid boundaries hook)
 //   BulkDensity    reads x m           writes ρ, p   (summation, eq. 18 / Tait)
 //   BulkNormals    reads x m ρ         writes n      (Akinci colour-field normal)
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "boundary/implicit_solid.hpp"
+#include "bulk/bulk_adhesion.hpp"
 #include "bulk/bulk_fields.hpp"
 #include "bulk/bulk_params.hpp"
 #include "bulk/bulk_time_step.hpp"
@@ -75,7 +77,12 @@ class BulkSolver {
 
   // Solid boundaries (§7.4) the integrate step corrects velocities against (from the deck's
   // `boundaries` when made from a deck).
-  void set_solids(std::vector<ImplicitSolid> solids) { solids_ = std::move(solids); }
+  // Bulk particles within H of a solid are also pulled to it by Akinci's adhesion when
+  // bulk.adhesion β > 0 (bulk_adhesion.hpp).
+  void set_solids(std::vector<ImplicitSolid> solids) {
+    solids_ = std::move(solids);
+    adhesion_tables_.clear();
+  }
 
   std::vector<std::string> diagnostic_columns() const;
   std::vector<double> diagnostic_row(const BulkDiagnostics& d) const;
@@ -98,7 +105,7 @@ class BulkSolver {
  private:
   void run_density(StepContext& context);
   void run_normals(StepContext& context);
-  void run_forces(StepContext& context);
+  void run_forces(StepContext& context, double time);
   void run_integrate(StepContext& context, double dt, double time);
 
   BulkParams params_;
@@ -106,6 +113,7 @@ class BulkSolver {
   bool fields_declared_ = false;
   double spacing_ = 0.0;
   std::vector<ImplicitSolid> solids_;
+  std::vector<SolidAdhesionTable> adhesion_tables_;  // built at the first step that needs them
 };
 
 }  // namespace tfsph

@@ -8,6 +8,7 @@
 #include "config/deck.hpp"
 #include "core/error.hpp"
 #include "core/exact_sum.hpp"
+#include "film/transport.hpp"
 #include "neighbors/cross_neighbors.hpp"
 
 namespace tfsph {
@@ -24,6 +25,7 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
   p.curvature_threshold = deck.real("transitions.curvature_threshold");
   p.min_neighbors = static_cast<int>(deck.integer("transitions.min_neighbors"));
   p.max_half_thickness = deck.real("transitions.max_half_thickness");
+  p.max_thickness_ratio = deck.real("transitions.max_thickness_ratio");
   p.merge_radius = deck.real("transitions.merge_radius");
   p.merge_distance = deck.real("transitions.merge_distance");
   p.puncture.time = deck.real("transitions.puncture.time");
@@ -182,10 +184,24 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
     const FieldId reads[] = {ff.position, ff.normal};
     context.update_ghosts(kFilm, reads);
   }
-  if (params.film_to_bulk)
+  if (params.film_to_bulk) {
+    // The thickness limit: the absolute one and/or r × the film's mean h (exact sums, so the same
+    // limit on every rank count).
+    double limit = params.max_half_thickness > 0.0 ? params.max_half_thickness : std::numeric_limits<double>::infinity();
+    if (params.max_thickness_ratio > 0.0) {
+      ExactAccumulator h_sum[2];
+      const double* h = F.data(ff.h);
+      for (size_t i = 0; i < F.n_owned(); ++i) {
+        h_sum[0].add(h[i]);
+        h_sum[1].add(1.0);
+      }
+      context.sum(h_sum);
+      if (h_sum[1].value() > 0.0) limit = std::min(limit, params.max_thickness_ratio * h_sum[0].value() / h_sum[1].value());
+    }
     mark_film_to_bulk(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.two_kappa_c), F.data(ff.boundary),
                       context.neighbors(kFilm), film.neighbor_rule(), params.curvature_threshold, params.min_neighbors,
-                      leave, F.data(ff.h), params.max_half_thickness);
+                      leave, F.data(ff.h), std::isfinite(limit) ? limit : 0.0);
+  }
   if (puncture_now) {
     std::vector<char> punctured;
     puncture_film(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.boundary), params.puncture,
@@ -278,6 +294,9 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
     F.data(ff.h)[i] = p.h;
     F.data(ff.h_adv)[i] = p.h_adv;
     F.data(ff.surfactant)[i] = p.surfactant;
+    // γ(Γ) now, so a frame written right after the merge shows it (the film's derived pass
+    // recomputes it from Γ before the next step's forces read it).
+    compute_surface_tension(1, &F.data(ff.surfactant)[i], film.params().gamma0, film.params().gamma_a, &F.data(ff.gamma)[i]);
     F.data(ff.vorticity)[i] = 0.0;
     F.data(ff.bubble)[i] = p.bubble;
     F.data(ff.boundary)[i] = 0.0;

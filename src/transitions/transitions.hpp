@@ -6,7 +6,10 @@
 // either sign counts) or when it has fewer than transitions.min_neighbors film neighbours
 // (film/film_neighbors.hpp rule) within the support H, or, when transitions.max_half_thickness
 // > 0, when its half-thickness h exceeds it (the authors' dripping mode: gravity drains the film
-// into a thick pendant drop at the bottom, which leaves as bulk). The bulk particle keeps the id, x and u,
+// into a thick pendant drop at the bottom, which leaves as bulk), or, when
+// transitions.max_thickness_ratio r > 0, when h > r h̄ with h̄ the mean h of the whole film (exact
+// global sum): the thickened rim of a retracting hole (bubble rupture), whose film thickens as a
+// whole as it contracts, so an absolute limit would take all of it at once. The bulk particle keeps the id, x and u,
 // takes the whole mass 2m (film particles carry the half mass), the surfactant amount (V/h)Γ [m²]
 // and thickness_nm = 2ĥ·1e9 (for colour).
 // Bulk → film: an owned bulk particle b whose nearest film particle s (ties: lower id) within
@@ -46,6 +49,7 @@ struct TransitionParams {
   double curvature_threshold = 0.0;  // κ0 [1/m]; 0 switches the curvature criterion off
   int min_neighbors = 2;             // film neighbours within H; fewer → bulk
   double max_half_thickness = 0.0;   // [m]; h above it → bulk (the authors' dripping mode); 0: off
+  double max_thickness_ratio = 0.0;  // h above this × the film's mean h → bulk (a thickened rim); 0: off
   double merge_radius = 2.0;         // bulk spacings
   double merge_distance = 0.5;       // bulk spacings
   Puncture puncture;

@@ -1,5 +1,6 @@
 # The bulk (volumetric) solver: operators, and the cube-relaxation validation at reduced size.
 tfsph_unit_test(test_bulk_operators SOURCES test_bulk_operators.cpp DEPENDS tfsph_bulk)
+tfsph_unit_test(test_bulk_adhesion SOURCES test_bulk_adhesion.cpp DEPENDS tfsph_bulk)
 tfsph_mpi_test(test_bulk_relaxation SOURCES test_bulk_relaxation.cpp DEPENDS tfsph_bulk tfsph_engine Eigen3::Eigen RANKS 1 2 3)
 add_test(NAME bulk_restart
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bulk_restart.py ${CMAKE_CURRENT_BINARY_DIR}/restart)

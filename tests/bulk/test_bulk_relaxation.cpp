@@ -38,7 +38,10 @@ constexpr double kSpacing = kEdge / kPerEdge;
 constexpr double kJitter = 0.1;  // scene.jitter of the deck
 
 struct CubeRun {
-  explicit CubeRun(MPI_Comm comm) : solver(relaxation_params()), engine(comm, EngineSettings{0.15, 1.2, 50}) {
+  explicit CubeRun(MPI_Comm comm, const BulkParams& params = relaxation_params(), int per_edge = kPerEdge,
+                   std::vector<ImplicitSolid> solids = {})
+      : solver(params), engine(comm, EngineSettings{0.15, 1.2, 50}) {
+    solver.set_solids(std::move(solids));
     int rank = 0, size = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &size);
@@ -48,7 +51,7 @@ struct CubeRun {
     ParticleSet& ps = engine.particles(Species::kBulk);
     BulkBlock block;
     block.spacing = kSpacing;
-    block.per_edge = kPerEdge;
+    block.per_edge = per_edge;
     block.jitter = kJitter;
     for (std::uint64_t k = static_cast<std::uint64_t>(rank); k < block.size(); k += static_cast<std::uint64_t>(size)) {
       const size_t i = ps.add_owned(kFirstBulkId + k);
@@ -155,6 +158,48 @@ TEST(BulkRelaxation, CubeRelaxesToASphereAtTheLaplacePressure) {
                 "Laplace %.3f Pa, kinetic energy %.3g J, %llu steps\n",
                 kPerEdge, drop.sphericity_deviation, cube.sphericity_deviation, end.core_total_pressure, end.core_pressure,
                 end.laplace_pressure, end.kinetic_energy, static_cast<unsigned long long>(run.step));
+}
+
+// Adhesion to a solid through the solver (bulk.adhesion, bulk_adhesion.hpp): a small cube whose
+// bottom row is 0.4 H above a plane. With β = 1 the plane pulls the drop down: the bulk's momentum
+// (conserved by every pair force) turns negative along −z, the centre of mass sinks below that of
+// the same drop with β = 0, and the state is still bitwise the one-rank state.
+TEST(BulkRelaxation, AdhesionPullsADropOntoAPlane) {
+  constexpr int per_edge = 6;
+  const double H = relaxation_params().kernel_radius * kSpacing;
+  ImplicitSolid plane;
+  plane.type = SolidType::kPlane;
+  plane.name = "floor";
+  plane.center = {0.0, 0.0, -(0.5 * (per_edge - 1) * kSpacing + 0.4 * H)};
+  plane.axis = {0.0, 0.0, 1.0};
+  BulkParams sticky = relaxation_params();
+  sticky.adhesion = 1.0;
+  CubeRun on(MPI_COMM_WORLD, sticky, per_edge, {plane}), off(MPI_COMM_WORLD, relaxation_params(), per_edge, {plane});
+  CubeRun serial(MPI_COMM_SELF, sticky, per_edge, {plane});
+  const BulkDiagnostics start = on.solver.diagnostics(on.engine);
+  on.run_steps(200);
+  off.run_steps(200);
+  serial.run_steps(200);
+  const BulkDiagnostics a = on.solver.diagnostics(on.engine), b = off.solver.diagnostics(off.engine);
+  // Pulled down: the momentum gained is Σ m a_adh dt over the steps, about −1.5e-6 kg·m/s measured
+  // (the bottom layer, 36 of 216 particles of ~5e-7 kg, at β γ_A ρ0 g(0.4 H) ≈ 1–2 m/s² for
+  // 0.006 s). Without adhesion the wall correction alone acts, and upwards (the rounding cube
+  // bulges onto the plane): +1.2e-7 measured. So the adhesive run must end at least 5e-7 kg·m/s
+  // (a third of the pull) below the other, and downwards.
+  EXPECT_LT(a.momentum[2], 0.0);
+  EXPECT_LT(a.momentum[2], b.momentum[2] - 5e-7);
+  EXPECT_LT(a.centre[2], start.centre[2]);
+  EXPECT_LT(a.centre[2], b.centre[2]);
+  // Sideways the plane pulls nothing (the pull is along its normal; the drop is symmetric to rounding).
+  EXPECT_NEAR(a.momentum[0], 0.0, 1e-6 * std::fabs(a.momentum[2]));
+  EXPECT_NEAR(a.momentum[1], 0.0, 1e-6 * std::fabs(a.momentum[2]));
+  // Rank independence with the adhesion term.
+  const std::vector<double> xs = serial.gather(serial.fields.position, 3), xp = on.gather(on.fields.position, 3);
+  ASSERT_EQ(xs.size(), xp.size());
+  EXPECT_EQ(std::memcmp(xs.data(), xp.data(), sizeof(double) * xs.size()), 0);
+  if (int rank = 0; MPI_Comm_rank(MPI_COMM_WORLD, &rank) == MPI_SUCCESS && rank == 0)
+    std::printf("adhesion: momentum_z %.3g kg m/s (off: %.3g), centre z %.4g -> %.4g m (off: %.4g)\n", a.momentum[2],
+                b.momentum[2], start.centre[2], a.centre[2], b.centre[2]);
 }
 
 }  // namespace

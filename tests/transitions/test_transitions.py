@@ -4,6 +4,9 @@
              (exactly) and so is the total surfactant amount, to round-off (bound below);
   rupture    the punctured bubble (film -> bulk) at 1, 2 and 3 ranks: bitwise equal, mass and
              momentum exact through the transfers;
+  rupture_rim  the same with the rim criterion (transitions.max_thickness_ratio) firing: rim
+             particles beyond the punctured ones leave, from the hole's edge, at 1, 2 and 3 ranks
+             bitwise equal (the limit uses the film's mean h, an exact global sum);
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -38,6 +41,10 @@ RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "scene.film_particles=1200", "-set", "run.end_time=0.09", "-set", "run.frame_interval=0.03",
            "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
 
+# The reduced rupture with a low rim limit (1.1× the mean h), so the rim sheds within 0.6 s at
+# 1200 particles (the deck's 1.25 fires from 0.54 s at 4000).
+RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.2",
+                         "-set", "transitions.max_thickness_ratio=1.1"]
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
             "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
             "-set", "checkpoint.time_interval=0", "-set", "film.reseeding.enabled=false"]  # reseeding adds mass
@@ -103,6 +110,31 @@ elif scenario == "rupture":
     for np in (2, 3):
         other = leg(np, RUPTURE, f"np{np}")
         t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture at {np} ranks bitwise equal to 1 rank")
+elif scenario == "rupture_rim":
+    ref = leg(1, RUPTURE_RIM, "np1")
+    n = conservation(ref, "film_to_bulk", "rupture_rim")
+    with h5py.File(os.path.join(ref, "frames", "frame_000001.h5"), "r") as f:
+        punctured = len(f["bulk/id"])  # frame 1 (0.2 s): the puncture only, before any rim shedding
+    with h5py.File(final_checkpoint(ref), "r") as f:
+        xf, xb = f["film/position"][:], f["bulk/position"][:]
+    t.check(n > punctured, f"rupture_rim: rim particles leave after the {punctured} punctured ones", f"{n:.0f} transfers")
+    # Where they are: the polar angle about the puncture axis (+x through the bubble's centre) of
+    # the bulk particles shed after the puncture lies within 3 film spacings (Δx/R = 0.1 rad) of the
+    # hole's edge (the film's smallest angle); they left from the rim and move with it.
+    import numpy  # noqa: E402
+    c = xf.mean(axis=0) * 0.0  # the bubble is centred on the origin
+    def angle(x):
+        r = x - c
+        return numpy.arccos(numpy.clip(r[:, 0] / numpy.linalg.norm(r, axis=1), -1, 1))
+    edge = numpy.sort(angle(xf))[2]
+    ang_b = numpy.sort(angle(xb))[::-1][: int(n) - punctured]  # the punctured ones sit inside the hole
+    t.check(numpy.all(numpy.abs(ang_b - edge) < 0.3), "rupture_rim: the shed particles come from the hole's edge",
+            f"edge {edge:.3f} rad, shed at {numpy.round(ang_b, 3).tolist()}")
+    print(f"film -> bulk transfers: {n:.0f} ({punctured} punctured)")
+    ref_digest = digest(final_checkpoint(ref))
+    for np in (2, 3):
+        other = leg(np, RUPTURE_RIM, f"np{np}")
+        t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture_rim at {np} ranks bitwise equal to 1 rank")
 elif scenario == "dripping":
     ref = leg(1, DRIPPING, "np1")
     n = conservation(ref, "film_to_bulk", "dripping")
