@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "boundary/solids_from_deck.hpp"
 #include "core/error.hpp"
@@ -103,6 +105,40 @@ void check_solid(const Deck& deck, size_t k, SolidType type, const char* type_na
                 " m); " + b.name + " differs");
 }
 
+// The seeded interface of the Rayleigh–Taylor disk: the halves meet at height
+// η(s) = A √(2/M) Σ_{n=n0..n1} cos(π n s/R + φ_n) along scene.up, s the in-plane coordinate
+// across it, M = n1 − n0 + 1 modes, so A is the rms over s; φ_n uniform from run.seed (keyed by
+// n, step 1 of the jitter stream, apart from the lattice jitter at step 0).
+struct InterfaceModes {
+  Vec up{0, 0, 0}, across{0, 0, 0};  // unit, in the film plane
+  double amplitude = 0.0, radius = 1.0;
+  std::vector<std::pair<double, double>> modes;  // (n, φ_n)
+  double displacement(double s) const {
+    double eta = 0.0;
+    for (const auto& [n, phase] : modes) eta += std::cos(kPi * n * s / radius + phase);
+    return modes.empty() ? 0.0 : amplitude * std::sqrt(2.0 / static_cast<double>(modes.size())) * eta;
+  }
+};
+InterfaceModes interface_modes(const Deck& deck, const Frame& fr, const Vec& up, double R) {
+  InterfaceModes m;
+  m.amplitude = deck.real("scene.interface_amplitude");
+  m.radius = R;
+  if (m.amplitude == 0.0) return m;
+  if (!(m.amplitude < 0.5 * R)) throw Error(deck.origin("scene.interface_amplitude") + ": must be below half the radius");
+  vec3::cross(up.data(), fr.n.data(), m.across.data());  // in the film plane, perpendicular to up
+  const double len = vec3::norm(m.across.data());
+  if (!(len > 1e-6)) throw Error(deck.origin("scene.up") + ": scene.up must not be along scene.axis with an interface_amplitude");
+  for (double& v : m.across) v /= len;
+  vec3::cross(fr.n.data(), m.across.data(), m.up.data());  // scene.up projected into the plane
+  const auto n0 = deck.integer("scene.interface_mode_min"), n1 = deck.integer("scene.interface_mode_max");
+  if (n1 < n0) throw Error(deck.origin("scene.interface_mode_max") + ": must be at least scene.interface_mode_min");
+  const CounterRandom random(static_cast<std::uint64_t>(deck.integer("run.seed")));
+  for (long long n = n0; n <= n1; ++n)
+    m.modes.emplace_back(static_cast<double>(n),
+                         2 * kPi * random.uniform(static_cast<std::uint64_t>(n), 1, RandomStream::kInitialJitter, 0));
+  return m;
+}
+
 }  // namespace
 
 void apply_perlin_perturbation(const Deck& deck, FilmSceneParticles& s) {
@@ -134,12 +170,15 @@ void make_rim_disk(const Deck& deck, FilmSceneParticles& s) {
   const double up_len = vec3::norm(up.data());
   if (!(up_len > 0)) throw Error(deck.origin("scene.up") + ": scene.up must be a non-zero vector");
   const double upper_mass = deck.real("scene.upper_density_factor"), lower_height = deck.real("scene.lower_height_factor");
+  const InterfaceModes interface = interface_modes(deck, fr, up, R);
   // Fluid and rim particles get the same two-half treatment, so h is continuous at the rim.
   auto place = [&](double u, double v, double rim) {
     const Vec x = add(c, fr.e1, u, fr.e2, v);
     double d[3];
     vec3::sub(x.data(), c.data(), d);
-    const bool upper = vec3::dot(d, up.data()) > 0;
+    const bool upper =
+        interface.modes.empty() ? vec3::dot(d, up.data()) > 0
+                                : vec3::dot(d, interface.up.data()) > interface.displacement(vec3::dot(d, interface.across.data()));
     const double V = upper ? volume : volume * lower_height;
     const double m = upper && upper_mass != 1.0 ? rho * V * upper_mass : 0.0;  // 0: the solver sets ρV
     s.add(x, fr.n, V, {0, 0, 0}, rim, m);

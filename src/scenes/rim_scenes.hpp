@@ -10,7 +10,8 @@
 //                 hexagonal (or square) lattice of spacing Δx inside R − Δx, rim rings of
 //                 round(2πr/Δx) particles at r = R, R + √3/2 Δx, ... (scene.rim_rows), solid 0.
 //                 Optional two halves split by scene.up: mass × upper_density_factor above,
-//                 volume × lower_height_factor below (Rayleigh–Taylor, Fig. 9).
+//                 volume × lower_height_factor below (Rayleigh–Taylor, Fig. 9), meeting at z = 0
+//                 or at a seeded cosine interface (scene.interface_amplitude, _mode_min/_max).
 //   square_frame  square of side L (scene.size), edges along scene.edge_direction and
 //                 axis × edge, lattice inside L/2 − Δx, rim squares of half-side L/2 + kΔx with
 //                 particles every ≈ Δx (solid 0).

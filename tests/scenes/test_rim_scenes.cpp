@@ -71,6 +71,44 @@ TEST(RimScenes, RimDiskTwoHalves) {
   }
 }
 
+// The seeded interface (scene.interface_amplitude): a single mode n = 3 of rms A = 0.02 m is the
+// cosine √2 A cos(3πs/R + φ), so every heavy particle lies above −√2 A and every light one below
+// +√2 A (exact bounds, |cos| <= 1); and since that cosine spans several wavelengths across the
+// disk, both halves cross z = 0 somewhere (which fails if the amplitude were ignored).
+// Deterministic: the same seed gives the same split, another seed another one.
+TEST(RimScenes, RimDiskSeededInterface) {
+  const std::string scene =
+      "  {type: rim_disk, radius: 0.2, spacing: 0.01, axis: [0, 1, 0], up: [0, 0, 1],\n"
+      "   upper_density_factor: 4.0, lower_height_factor: 1.5, interface_amplitude: 0.02,\n"
+      "   interface_mode_min: 3, interface_mode_max: 3}\n";
+  const auto s = make(scene);
+  const double bound = std::sqrt(2.0) * 0.02 + 1e-12;
+  size_t heavy_below = 0, light_above = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double z = s.position[3 * i + 2];
+    const bool heavy = s.mass[i] > 0.0;  // the upper half carries an explicit mass
+    if (heavy) EXPECT_GT(z, -bound);
+    else EXPECT_LT(z, bound);
+    heavy_below += heavy && z < -0.005;
+    light_above += !heavy && z > 0.005;
+  }
+  EXPECT_GT(heavy_below, 5u);
+  EXPECT_GT(light_above, 5u);
+  const auto again = make(scene);
+  EXPECT_EQ(again.mass, s.mass);
+  const auto other = make(scene, {"run.seed=7"});
+  EXPECT_NE(other.mass, s.mass);
+  // Bad input names the key: modes out of order, an amplitude of half the radius.
+  for (const std::string& bad : {std::string("scene.interface_mode_max=2"), std::string("scene.interface_amplitude=0.1")}) {
+    try {
+      make(scene, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.substr(0, bad.find('='))), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RimScenes, SquareFrameOuterRow) {
   const auto s = make("  {type: square_frame, size: 1.0, spacing: 0.05, rim_rows: 2}\n");
   size_t rim = 0;
