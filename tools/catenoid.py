@@ -172,6 +172,11 @@ def main(argv=None):
         axes[1].plot(t, [r["curvature_abs_mean"] for r in rows], "C0:", label="mean |2κ_c| R")
         axes[1].axhline(0, color="0.5", lw=0.8)
         axes[1].set_ylabel("mean curvature × R")
+        # Scaled to the frames below the Laplace limit: the collapse and the scattered particles after
+        # the pinch-off reach |2κ_c| R ≈ 50 and would hide the approach to 0.
+        before = [r["curvature_abs_mean"] for r in rows if r["ratio"] < LAPLACE_LIMIT and np.isfinite(r["curvature_abs_mean"])]
+        top = 1.15 * max(before + [1.0])
+        axes[1].set_ylim(-top, top)
         axes[1].legend(fontsize=8)
         axes[2].plot(t, [r["neck"] for r in rows], "C2", label="film neck / R")
         axes[2].plot(t, [r["neck_analytic"] for r in rows], "k--", lw=1, label="catenoid a / R")

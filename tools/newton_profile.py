@@ -31,18 +31,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from tfsph_frames import Run  # noqa: E402
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("run", help="run folder (with frames/ and deck.resolved.yaml)")
-    p.add_argument("--from", dest="t_from", type=float, default=None, help="average frames at t >= this [s]")
-    p.add_argument("--sigma-drop", type=float, default=4e-6, help="σ0 − σ* [N/m] (default 4e-6: σ* = 71.996 mN/m, σ0 = 72 mN/m)")
-    p.add_argument("--eta-star", type=float, default=387.875e-9, help="η* [m] (default the paper's 387.875 nm)")
-    p.add_argument("--margin", type=float, default=2.0, help="leave out bins within this many spacings of the rim (default 2)")
-    p.add_argument("--csv", default="docs/validation/newton_profile.csv")
-    p.add_argument("--png", default="docs/validation/newton_profile.png")
-    a = p.parse_args(argv)
+def analyse(run, t_from=None, margin=2.0, sigma_drop=4e-6, eta_star=387.875e-9):
+    """Bins η = 2h by height over the frames at t >= t_from and fits the exponential and the line.
 
-    run = Run(a.run)
+    Returns a dict with the binned rows (z, mean, std, samples), the fit mask, L_fit, the slope
+    and the predictions (L_couder, s_model, L_model, L_model_expfit). The ctest test
+    tests/scenes/test_newton_profile_run.py calls this, so the test and the docs share one fit.
+    """
     deck = run.deck
     rho = float(deck["film"]["density"])
     g_vec = np.array(deck["film"]["gravity"], float)
@@ -58,7 +53,8 @@ def main(argv=None):
 
     frames = list(run.frames())
     t_end = frames[-1].time
-    t_from = a.t_from if a.t_from is not None else frames[0].time + 2.0 / 3.0 * (t_end - frames[0].time)
+    if t_from is None:
+        t_from = frames[0].time + 2.0 / 3.0 * (t_end - frames[0].time)
     zs, etas = [], []
     used = 0
     for f in frames:
@@ -81,7 +77,7 @@ def main(argv=None):
         zc = 0.5 * (edges[b] + edges[b + 1])
         rows.append((zc, eta[sel].mean(), eta[sel].std(), int(sel.sum())))
     rows = np.array(rows)
-    interior = np.abs(rows[:, 0]) <= R - a.margin * dx - 0.5 * width
+    interior = np.abs(rows[:, 0]) <= R - margin * dx - 0.5 * width
     zb, eb = rows[interior, 0], rows[interior, 1]
     w = rows[interior, 3]
     # Exponential fit: weighted least squares on ln η; linear fit on η.
@@ -92,7 +88,7 @@ def main(argv=None):
     s_fit = -c_lin[0]  # in η per metre
     eta_c = c_lin[1]
 
-    L_couder = 2.0 * a.sigma_drop / (rho * g * a.eta_star)
+    L_couder = 2.0 * sigma_drop / (rho * g * eta_star)
     s_model_h = rho * g * h0 ** 2 / (2.0 * alpha_h * gamma0) if not offset else rho * g * h0 ** 2 / (alpha_h * gamma0)
     s_model = 2.0 * s_model_h  # in η
     L_model = eta_c / s_model
@@ -100,6 +96,27 @@ def main(argv=None):
     # for a perfect model profile), to separate "shape" from "slope".
     model_line = eta_c - s_model * zb
     L_model_expfit = -1.0 / np.polyfit(zb, np.log(np.maximum(model_line, 1e-30)), 1, w=np.sqrt(w))[0]
+    return dict(z=z, eta=eta, rows=rows, interior=interior, used=used, t_from=t_from, t_end=t_end, R=R,
+                L_fit=L_fit, eta0_exp=eta0_exp, s_fit=s_fit, eta_c=eta_c, L_couder=L_couder, s_model=s_model,
+                L_model=L_model, L_model_expfit=L_model_expfit, bins_fitted=int(interior.sum()))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("run", help="run folder (with frames/ and deck.resolved.yaml)")
+    p.add_argument("--from", dest="t_from", type=float, default=None, help="average frames at t >= this [s]")
+    p.add_argument("--sigma-drop", type=float, default=4e-6, help="σ0 − σ* [N/m] (default 4e-6: σ* = 71.996 mN/m, σ0 = 72 mN/m)")
+    p.add_argument("--eta-star", type=float, default=387.875e-9, help="η* [m] (default the paper's 387.875 nm)")
+    p.add_argument("--margin", type=float, default=2.0, help="leave out bins within this many spacings of the rim (default 2)")
+    p.add_argument("--csv", default="docs/validation/newton_profile.csv")
+    p.add_argument("--png", default="docs/validation/newton_profile.png")
+    a = p.parse_args(argv)
+
+    run = Run(a.run)
+    r = analyse(run, a.t_from, a.margin, a.sigma_drop, a.eta_star)
+    z, eta, rows, interior, used, t_from, t_end, R = (r[k] for k in ("z", "eta", "rows", "interior", "used", "t_from", "t_end", "R"))
+    L_fit, eta0_exp, s_fit, eta_c = r["L_fit"], r["eta0_exp"], r["s_fit"], r["eta_c"]
+    L_couder, s_model, L_model, L_model_expfit = r["L_couder"], r["s_model"], r["L_model"], r["L_model_expfit"]
 
     print(f"frames used: {used} (t >= {t_from:.3g} s of {t_end:.3g} s), fluid samples: {len(z)}")
     print(f"fit: eta(0) = {eta_c * 1e9:.2f} nm, exponential decay length L_fit = {L_fit:.4f} m, "

@@ -139,6 +139,7 @@ std::vector<KeySpec> declare_schema() {
     real   ("film.neighbor_normal_dot", "1", "0.2", "[-1, 1]", "n_i·n_j", "a neighbour j is used only when n_i·n_j is at least this"),
     boolean("film.tangential_terms",    "true", "include the tangential forces (pressure, Marangoni, viscosity, vorticity confinement); false leaves the normal forces only"),
     vector3("film.gravity",             "m/s²", "[0, 0, 0]", "g", "gravitational acceleration"),
+    real   ("film.normal_damping",      "1/s", "0", ">= 0", "none: tfsph addition", "air drag on the motion normal to the film, a −= c (u·n) n (film/normal_damping.hpp); 0 = off"),
     boolean("film.closed_bubble",       "false", "add the pressure of the enclosed gas, p_b V_b = const (§7.2)"),
     boolean("film.edge_tension",        "false", "pull free film edges into the film with 2γ per unit length (Taylor–Culick; not in the paper, film/edge_tension.hpp)"),
     real   ("film.edge_threshold",      "1", "0.5", "[0, 1]", "t", "edge weight clamp((e/e_edge − t)/(1 − t), 0, 1) of the neighbourhood offset e (film/edge_tension.hpp; dimensionless)"),

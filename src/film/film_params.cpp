@@ -25,6 +25,7 @@ FilmParams film_params_from_deck(const Deck& deck) {
   p.neighbor_normal_dot = deck.real("film.neighbor_normal_dot");
   p.tangential_terms = deck.boolean("film.tangential_terms");
   p.gravity = deck.vector3("film.gravity");
+  p.normal_damping = deck.real("film.normal_damping");
   p.closed_bubble = deck.boolean("film.closed_bubble");
   p.edge_tension = deck.boolean("film.edge_tension");
   p.edge_threshold = deck.real("film.edge_threshold");

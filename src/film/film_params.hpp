@@ -56,6 +56,7 @@ struct FilmParams {
   double neighbor_normal_dot = 0.2;     // film neighbours need n_i·n_j >= this
   bool tangential_terms = true;         // false: normal forces only (capillary-wave validation)
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // m/s²
+  double normal_damping = 0.0;          // c [1/s], air drag on the normal motion (normal_damping.hpp)
   bool closed_bubble = false;           // add the enclosed gas pressure (§7.2)
   double ambient_pressure = 0.0;        // p_a [Pa]; 0 means 10× each bubble's Laplace jump
   double vorticity_confinement = 0.0;   // c_ζ (dimensionless), §6.4

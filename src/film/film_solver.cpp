@@ -18,6 +18,7 @@
 #include "film/film_forces.hpp"
 #include "film/film_operators.hpp"
 #include "film/height.hpp"
+#include "film/normal_damping.hpp"
 #include "film/normals.hpp"
 #include "film/pressure.hpp"
 #include "film/reseeding.hpp"
@@ -556,6 +557,8 @@ void FilmSolver::run_forces(StepContext& context, double time) {
                      context.neighbors(kFilm), neighbor_rule(), params_.edge_threshold, params_.kernel_radius, a);
   if (!bubbles_.empty()) add_gas_pressure_force(n, normal, V, m, h, ps.data(fields_.bubble), bubbles_, a);
   add_gravity(n, params_.gravity, a);
+  add_normal_damping(n, params_.normal_damping, normal, ps.data(fields_.velocity),
+                     has_walls() ? ps.data(fields_.boundary) : nullptr, a);
   add_impulses(n, ps.data(fields_.position), normal, params_.impulses, time, a);
   add_periodic_force(n, params_.periodic_amplitude, params_.periodic_period, time, a);
 }

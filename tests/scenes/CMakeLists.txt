@@ -1,12 +1,19 @@
 tfsph_mpi_test(test_kinematic SOURCES test_kinematic.cpp DEPENDS tfsph_scenes)
 tfsph_unit_test(test_rim_scenes SOURCES test_rim_scenes.cpp DEPENDS tfsph_scenes)
-# The catenoid deck at reduced size through the executable: error to the analytic catenoid < 0.06.
+tfsph_unit_test(test_normal_damping SOURCES test_normal_damping.cpp DEPENDS tfsph_film)
+# The catenoid deck at reduced size through the executable (1 rank): error to the analytic catenoid
+# < 0.06 up to the Laplace limit, curvature, pinch-off.
 add_test(NAME scenes_catenoid_run
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_catenoid_run.py ${CMAKE_CURRENT_BINARY_DIR}/catenoid_run)
-set_tests_properties(scenes_catenoid_run PROPERTIES TIMEOUT 300 PROCESSORS 2
+set_tests_properties(scenes_catenoid_run PROPERTIES TIMEOUT 300 PROCESSORS 1
   ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
 # Each rim deck 1000 steps at reduced size on 2 ranks: no film particle inside a rim, frame or plane.
 add_test(NAME scenes_rim_no_crossing
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rim_no_crossing.py ${CMAKE_CURRENT_BINARY_DIR}/rim_no_crossing)
 set_tests_properties(scenes_rim_no_crossing PROPERTIES TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
+# The Newton profile at reduced size (R/Δx = 12.5) through the executable: Couder's decay length.
+add_test(NAME scenes_newton_profile_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_newton_profile_run.py ${CMAKE_CURRENT_BINARY_DIR}/newton_profile_run)
+set_tests_properties(scenes_newton_profile_run PROPERTIES TIMEOUT 400 PROCESSORS 2
   ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")

@@ -1,56 +1,81 @@
 #!/usr/bin/python3
 """End-to-end catenoid check at reduced size (input/catenoid.yaml with -set overrides).
 
-Runs tfsph on 2 ranks with Δx = 0.01 m (63 particles around a rim of R = 0.1 m, about 600
-particles) from the cylinder at d/D = 0.33 while the rims separate at 0.03 m/s, until t = 0.9 s
-(d/D = 0.465, below the Laplace limit 0.6627), then checks with tools/catenoid.py that the mean
-relative radial distance of the fluid particles to the analytic catenoid, mean_i |r_i − a cosh(z_i/a)|/R,
-stays below 0.06 in every frame, and that the film volume stays constant.
-Tolerance: the run starts from the cylinder, whose mean distance to the catenoid at d/D = 0.33 is
-0.039 R (tools/catenoid.py neck_radius_of, averaged over z), and the normal motion is undamped, so
-the film oscillates about the moving catenoid with about that amplitude; the full-size deck
-(Δx = 0.005 m) stays below 0.047 up to d/D = 0.47 (docs/validation/rims.md). 0.06 is the paper's
-bound (Fig. 17) and leaves 20% over the 0.049 measured at this size (about 6 s on 2 cores).
-A film that does not contract (stays a cylinder) or bulges exceeds it: the cylinder's own error
-grows to 0.085 by d/D = 0.465; the film must also pass through the catenoid (error < 0.015 once).
+Runs tfsph on 1 rank with Δx = 0.01 m (63 particles around a rim of R = 0.1 m, 567 particles)
+from the cylinder at d/D = 0.33 while the rims separate at 0.015 m/s, through the Laplace limit
+d/D = 0.66274 (t = 4.44 s) to t = 5.4 s, then checks with tools/catenoid.py:
+  * the mean relative radial distance of the fluid particles to the analytic catenoid,
+    mean_i |r_i − a cosh(z_i/a)|/R, stays below 0.06 (the paper's bound, Fig. 17) in every frame
+    with d/D below the Laplace limit. Why 0.06 holds at this resolution too: the error is set by the
+    dynamics, not by Δx. With the deck's pull and drag the full-size deck (Δx = 0.005 m) and this
+    one give per-band maxima 0.042/0.025/0.016/0.034 and 0.044/0.028/0.017/0.034 (d/D 0.33–0.4,
+    0.4–0.5, 0.5–0.6, 0.6–0.663; docs/validation/rims.md): the largest is the starting cylinder's
+    0.044. The check fails for the causes measured there: undamped, the film oscillates about the
+    catenoid and reaches 0.063 near the limit; pulled at twice the speed with a drag of 2–10 1/s
+    it lags the soft neck mode by 0.066–0.11.
+  * the film contracts onto the catenoid (mean error < 0.015 once; measured 0.002), and its mean
+    curvature tends to 0: mean |2κ_c| R over the frames with 0.5 <= d/D < 0.6 below 0.3 (the
+    cylinder has 1; measured 0.21 here, 0.16 at full size; the settled film at rest reaches 0.01).
+  * the neck collapses beyond the limit: the neck radius falls below Δx (pinch-off) after the
+    Laplace limit and before t = 5.4 s (measured 5.26 s here, 5.34 s at full size);
+  * the film volume stays constant (no reseeding).
+One rank: the physics is rank independent (tests/regression, the MPI tests), and at 2 ranks the
+collective HDF5 writes of the 270 frames (every 0.02 s, needed to see the approach to the limit)
+take longer than the 567-particle run itself. About 11 s on the 2-core machine (20 s under load).
 """
 import os
-import subprocess
 import sys
 import tempfile
 
+import numpy as np
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "app"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import run_tfsph  # noqa: E402
+import catenoid  # noqa: E402
+from tfsph_frames import Run  # noqa: E402
 
 SOURCE = run_tfsph.SOURCE_DIR
+TOLERANCE = 0.06
+END = 5.4
 
 
 def main():
     work = sys.argv[1] if len(sys.argv) > 1 else tempfile.mkdtemp(prefix="catenoid_run_")
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "run")
-    code, stdout, stderr, seconds = run_tfsph.run(2, [
+    code, stdout, stderr, seconds = run_tfsph.run(1, [
         os.path.join(SOURCE, "input", "catenoid.yaml"),
-        "-set", "scene.spacing=0.01", "-set", "run.end_time=0.9", "-set", "run.frame_interval=0.05",
+        "-set", "scene.spacing=0.01", "-set", f"run.end_time={END}", "-set", "run.frame_interval=0.02",
         "-set", f"run.output_dir={out}", "-set", "checkpoint.time_interval=0"], timeout=300)
     checks = run_tfsph.Checks()
     checks.check(code == 0, "tfsph runs the reduced catenoid", stdout[-2000:] + stderr[-2000:])
     if code == 0:
-        p = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "tools", "catenoid.py"), out,
-                            "--csv", os.path.join(work, "catenoid.csv"), "--png", "",
-                            "--check-error", "0.06", "--until-ratio", "0.6627"],
-                           capture_output=True, text=True)
-        print(p.stdout[-3000:])
-        checks.check(p.returncode == 0, "mean catenoid error < 0.06 in every frame", p.stdout[-1500:] + p.stderr)
-        table = [line.split(",") for line in open(os.path.join(work, "catenoid.csv")) if line[0].isdigit()]
-        # The film falls from the cylinder through the catenoid (error 0.044 at t = 0, about 0.004
-        # when it crosses at t ≈ 0.2 s in this set-up): a film that never reaches the catenoid
-        # stays above 0.015.
-        smallest = min(float(row[4]) for row in table)
-        checks.check(smallest < 0.015, "the film passes through the catenoid", f"smallest mean error {smallest}")
-        volumes = [row[10] for row in table]
-        checks.check(len(set(volumes)) == 1, "film volume constant", str(volumes[:3]) + " ... " + str(volumes[-3:]))
+        rows = catenoid.analyse(Run(out))
+        below = [r for r in rows if r["ratio"] < catenoid.LAPLACE_LIMIT]
+        for r in below:
+            print(f"t = {r['time']:.2f} s  d/D = {r['ratio']:.4f}  error {r['error_mean']:.4f}  "
+                  f"<|2kc|>R {r['curvature_abs_mean']:.3f}  neck/R {r['neck']:.3f}")
+        worst = max(below, key=lambda r: r["error_mean"])
+        checks.check(len(below) > 200 and below[-1]["ratio"] > 0.66 and worst["error_mean"] < TOLERANCE,
+                     f"mean catenoid error < {TOLERANCE} in every frame up to the Laplace limit",
+                     f"{len(below)} frames up to d/D = {below[-1]['ratio']:.4f}; largest {worst['error_mean']:.4f} "
+                     f"at t = {worst['time']:.2f} s")
+        smallest = min(r["error_mean"] for r in below)
+        checks.check(smallest < 0.015, "the film contracts onto the catenoid", f"smallest mean error {smallest:.4f}")
+        band = [r["curvature_abs_mean"] for r in below if 0.5 <= r["ratio"] < 0.6]
+        checks.check(band and np.mean(band) < 0.3, "mean curvature tends to 0 (mean |2κ_c| R < 0.3 at 0.5 <= d/D < 0.6)",
+                     f"{np.mean(band) if band else float('nan'):.3f}")
+        limit = next((r["time"] for r in rows if r["ratio"] >= catenoid.LAPLACE_LIMIT), None)
+        pinch = next((r["time"] for r in rows if r["neck"] * r["R"] < r["dx"]), None)
+        checks.check(limit is not None and pinch is not None and pinch > limit,
+                     "the neck collapses (below Δx) after the Laplace limit", f"limit at {limit}, pinch at {pinch}")
+        volumes = [r["total_volume"] for r in rows]
+        checks.check(max(volumes) - min(volumes) <= 1e-12 * max(volumes), "film volume constant",
+                     f"{min(volumes)} .. {max(volumes)}")
+        print(f"largest error {worst['error_mean']:.4f} (d/D = {worst['ratio']:.3f}), Laplace limit at {limit} s, "
+              f"pinch-off at {pinch} s")
     print(f"run took {seconds:.1f} s")
     checks.finish()
 
