@@ -1,7 +1,7 @@
 # Catenoid beyond the Laplace limit leaves a droplet at the pinched neck (Fig. 13): the deck
-# input/catenoid.yaml (rims R = 0.1 m pulled apart at 0.03 m/s from d/D = 0.33) with the
-# codimension transitions of §7.1. Past d/D = 0.6627 the neck collapses and splits (t ≈ 2.74 s in
-# the film-only deck, docs/validation/rims.md); there the liquid left at the axis loses its film
+# input/catenoid.yaml at twice its pull speed and without its normal damping (rims R = 0.1 m pulled
+# apart at 0.03 m/s from d/D = 0.33) with the codimension transitions of §7.1. Past d/D = 0.6627
+# the neck collapses and splits (t ≈ 2.74 s at this speed); there the liquid left at the axis loses its film
 # neighbours and folds sharply, so it goes to the bulk solver as a droplet, the two halves snap
 # flat onto their rims, and the run goes on (the film-only deck stops at 2.8 s: the scattered
 # film particles collapse dt). Measure: docs/scenes.md (catenoid_pinch).

@@ -39,3 +39,4 @@ foreach(case StraightEdgeHeightWithinTwoPercent CircularRimHeight FilmAtRestInAR
   set_tests_properties(test_film_boundaries.${case} PROPERTIES TIMEOUT 300 ENVIRONMENT "${TFSPH_TEST_ENV}")
 endforeach()
 tfsph_mpi_test(test_film_rim_ranks SOURCES test_film_rim_ranks.cpp DEPENDS film_test_support tfsph_engine RANKS 1 2 3)
+tfsph_unit_test(test_normal_damping SOURCES test_normal_damping.cpp DEPENDS tfsph_film)

@@ -1,6 +1,5 @@
 tfsph_mpi_test(test_kinematic SOURCES test_kinematic.cpp DEPENDS tfsph_scenes)
 tfsph_unit_test(test_rim_scenes SOURCES test_rim_scenes.cpp DEPENDS tfsph_scenes)
-tfsph_unit_test(test_normal_damping SOURCES test_normal_damping.cpp DEPENDS tfsph_film)
 # The catenoid deck at reduced size through the executable (1 rank): error to the analytic catenoid
 # < 0.06 up to the Laplace limit, curvature, pinch-off.
 add_test(NAME scenes_catenoid_run
