@@ -35,6 +35,7 @@ film:
   gamma0: 4.0e-5            # N/m
   gamma_a: 0.0
   rest_half_thickness: 1.0e-6   # m: 2h0 = 2 µm (the authors' heights ×10)
+  advected_height_blend_rate: 1.0  # 1/s: relaxes the colour height ĥ to h over ~1 s (docs/colour.md)
   gravity: [0, 0, -0.98]    # m/s²
   # Reseeding (§7.3, the authors' replenish: every 1 ms, probability 1, gap > 2 Δx): the rim
   # feeds the film as it drains; without it the film slides off the wire by t = 0.2 s and falls.

@@ -16,6 +16,7 @@ film:
   gamma0: 1.0e-5
   gamma_a: 0.0
   rest_half_thickness: 250.0e-9
+  advected_height_blend_rate: 1.0  # 1/s: relaxes the colour height ĥ to h over ~1 s (docs/colour.md)
   kernel_radius: 4.0
   closed_bubble: true
   vorticity_confinement: 1.0

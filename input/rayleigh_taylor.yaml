@@ -40,6 +40,7 @@ film:
   gamma0: 1.0e-5            # N/m
   gamma_a: 0.0
   rest_half_thickness: 250.0e-9
+  advected_height_blend_rate: 1.0  # 1/s: relaxes the colour height ĥ to h over ~1 s (docs/colour.md)
   gravity: [0, 0, -0.025]   # m/s²
   periodic_force:
     amplitude: 0.006        # m/s²

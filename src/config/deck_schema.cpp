@@ -146,6 +146,7 @@ std::vector<KeySpec> declare_schema() {
     boolean("film.edge_tension",        "false", "pull free film edges into the film with 2γ per unit length (Taylor–Culick; not in the paper, film/edge_tension.hpp)"),
     real   ("film.edge_threshold",      "1", "0.5", "[0, 1]", "t", "edge weight clamp((e/e_edge − t)/(1 − t), 0, 1) of the neighbourhood offset e (film/edge_tension.hpp; dimensionless)"),
     real   ("film.ambient_pressure",    "Pa", "0", ">= 0", "p_a, §7.2", "air pressure outside; 0 means 10× the Laplace jump 4γ̄/R_eq (γ̄ the area-weighted mean γ, R_eq from the gas volume); 101325 Pa makes the breathing mode very stiff"),
+    real   ("film.advected_height_blend_rate", "1/s", "0", ">= 0", "none (authors' blend_h)", "relaxation rate r of the colour height ĥ towards h: each step ĥ = (1 − α) ĥ + α h with α = 1 − exp(−r dt), before the volume renormalisation; 0 = off. A rate, not the authors' per-step α, so the smoothing does not change with dt (resolution); their α ≈ r·dt"),
     real   ("film.vorticity_confinement", "1", "0", ">= 0", "c_ζ, §6.4", "strength of the vorticity confinement force"),
     real   ("film.vorticity_diffusivity", "m²/s", "0", ">= 0", "", "diffusion coefficient of the carried vorticity ζ (§6.4)"),
     integer("film.vortices.count",      "0", ">= 0", "number of vortices seeded at random positions at the start (§9)"),

@@ -18,6 +18,15 @@ void advect_height(size_t n_owned, const double* divergence, double dt, double* 
 void surface_dilatation(size_t n_owned, const double* tangential_divergence, const double* two_kappa_c,
                         const double* velocity, const double* normal, double* dilatation);
 
+// The authors' blend (reference-code.md §1.10): ĥ_i = (1 − α) ĥ_i + α h_i, α in [0, 1]. ĥ is only
+// advected, so per-step noise in ∇_s·u accumulates in it as particle-scale speckle; the blend
+// relaxes it towards the SPH height h. α = 0 leaves ĥ bitwise unchanged, α = 1 gives h.
+void blend_advected_height(size_t n_owned, const double* h, double alpha, double* h_adv);
+
+// Per-step α for a relaxation rate r [1/s]: α = 1 − exp(−r dt), the exact step of dĥ/dt = r (h − ĥ)
+// with h held fixed, so the smoothing per second does not depend on dt (the authors' fixed α does).
+double advected_height_blend_factor(double rate, double dt);
+
 // Local parts of the renormalisation sums (paper §6.1): Σ V_i and Σ (V_i/h_i) ĥ_i.
 void add_advected_volume(size_t n_owned, const double* half_volume, const double* h, const double* h_adv,
                          ExactAccumulator& volume, ExactAccumulator& advected_volume);

@@ -29,6 +29,7 @@ FilmParams film_params_from_deck(const Deck& deck) {
   p.edge_tension = deck.boolean("film.edge_tension");
   p.edge_threshold = deck.real("film.edge_threshold");
   p.ambient_pressure = deck.real("film.ambient_pressure");
+  p.advected_height_blend_rate = deck.real("film.advected_height_blend_rate");
   p.vorticity_confinement = deck.real("film.vorticity_confinement");
   p.vorticity_diffusivity = deck.real("film.vorticity_diffusivity");
   p.vortex_count = deck.integer("film.vortices.count");
@@ -103,6 +104,8 @@ void validate_film_params(const FilmParams& p) {
   require(finite3(p.gravity), "film.gravity must be finite");
   require(p.edge_threshold >= 0 && p.edge_threshold <= 1, "film.edge_threshold must be in [0, 1]");
   require(std::isfinite(p.ambient_pressure) && p.ambient_pressure >= 0, "film.ambient_pressure must be >= 0 (Pa)");
+  require(std::isfinite(p.advected_height_blend_rate) && p.advected_height_blend_rate >= 0,
+          "film.advected_height_blend_rate must be >= 0 (1/s)");
   require(std::isfinite(p.vorticity_confinement) && p.vorticity_confinement >= 0,
           "film.vorticity_confinement must be >= 0");
   require(std::isfinite(p.vorticity_diffusivity) && p.vorticity_diffusivity >= 0,

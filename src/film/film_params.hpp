@@ -58,6 +58,8 @@ struct FilmParams {
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // m/s²
   bool closed_bubble = false;           // add the enclosed gas pressure (§7.2)
   double ambient_pressure = 0.0;        // p_a [Pa]; 0 means 10× each bubble's Laplace jump
+  // Relaxation rate r of ĥ towards h (the authors' blend_h as a rate, advected_height.hpp); 0 = off.
+  double advected_height_blend_rate = 0.0;  // [1/s]
   double vorticity_confinement = 0.0;   // c_ζ (dimensionless), §6.4
   double vorticity_diffusivity = 0.0;   // [m²/s]
   long long vortex_count = 0;           // vortices seeded at setup

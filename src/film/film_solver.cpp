@@ -472,6 +472,8 @@ void FilmSolver::run_advected_height(StepContext& context, double dt) {
                      ps.data(fields_.normal), dilatation.data());
   double* h_adv = ps.data(fields_.h_adv);
   advect_height(n, dilatation.data(), dt, h_adv);
+  blend_advected_height(n, ps.data(fields_.h), advected_height_blend_factor(params_.advected_height_blend_rate, dt),
+                        h_adv);
   ExactAccumulator sums[2];
   add_advected_volume(n, ps.data(fields_.half_volume), ps.data(fields_.h), h_adv, sums[0], sums[1]);
   context.sum(sums);

@@ -6,6 +6,7 @@ target_include_directories(film_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 tfsph_unit_test(test_film_operators SOURCES test_film_operators.cpp DEPENDS film_test_support)
 tfsph_unit_test(test_film_forces SOURCES test_film_forces.cpp DEPENDS film_test_support)
 tfsph_unit_test(test_film_transport SOURCES test_film_transport.cpp DEPENDS film_test_support)
+tfsph_unit_test(test_film_advected_blend SOURCES test_film_advected_blend.cpp DEPENDS film_test_support)
 tfsph_unit_test(test_film_simd SOURCES test_film_simd.cpp DEPENDS film_test_support)
 tfsph_mpi_test(test_film_solver SOURCES test_film_solver.cpp DEPENDS film_test_support RANKS 1)
 
