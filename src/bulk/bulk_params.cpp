@@ -24,6 +24,9 @@ BulkParams bulk_params_from_deck(const Deck& deck) {
   p.gravity = deck.vector3("bulk.gravity");
   p.cfl = deck.real("run.cfl");
   p.max_speed = deck.real("run.max_speed");
+  // Akinci's adhesion is relative to the cohesion coefficient γ_A, which is zero without surface tension.
+  if (p.adhesion > 0.0 && p.surface_tension == 0.0)
+    fail(deck.origin("bulk.adhesion") + ": bulk.adhesion > 0 needs bulk.surface_tension > 0 (the adhesion is β γ_A, and γ_A ∝ γ)");
   validate_bulk_params(p);
   return p;
 }
@@ -46,6 +49,7 @@ void validate_bulk_params(const BulkParams& p) {
           "bulk.surface_tension_calibration must be > 0");
   require(std::isfinite(p.curvature_weight) && p.curvature_weight >= 0, "bulk.curvature_weight must be >= 0");
   require(std::isfinite(p.adhesion) && p.adhesion >= 0, "bulk.adhesion must be >= 0");
+  require(p.adhesion == 0.0 || p.surface_tension > 0.0, "bulk.adhesion > 0 needs bulk.surface_tension > 0 (β is relative to γ_A)");
   require(std::isfinite(p.kernel_radius) && p.kernel_radius >= 1.5 && p.kernel_radius <= 6,
           "bulk.kernel_radius must be in [1.5, 6] (spacings)");
   require(std::isfinite(p.gravity[0]) && std::isfinite(p.gravity[1]) && std::isfinite(p.gravity[2]),

@@ -25,7 +25,11 @@ std::string particle_name(const ParticleSet& ps, size_t i) { return "bulk partic
 
 BulkSolver::BulkSolver(const BulkParams& params) : params_(params) { validate_bulk_params(params_); }
 
-BulkSolver::BulkSolver(const Deck& deck) : params_(bulk_params_from_deck(deck)), solids_(solids_from_deck(deck)) {}
+BulkSolver::BulkSolver(const Deck& deck) : params_(bulk_params_from_deck(deck)), solids_(solids_from_deck(deck)) {
+  // Every rank makes the solver; Log::info prints on rank 0 only, so this is said once.
+  if (params_.adhesion > 0.0 && solids_.empty())
+    Log::info("warning: " + deck.origin("bulk.adhesion") + ": bulk.adhesion > 0 but the deck has no `boundaries`; no adhesion acts");
+}
 
 const BulkFields& BulkSolver::declare_fields(FieldRegistry& registry) {
   fields_ = declare_bulk_fields(registry);
@@ -169,8 +173,10 @@ void BulkSolver::run_forces(StepContext& context, double time) {
   add_bulk_gravity(n, params_.gravity.data(), a);
   // Adhesion to the solids (Akinci et al. 2013 eq. 6), β relative to γ_A: a = −β γ_A ρ0 g(φ) n.
   if (params_.adhesion > 0.0 && in.gamma_akinci != 0.0 && !solids_.empty()) {
-    if (adhesion_tables_.size() != solids_.size() || adhesion_tables_.front().support() != in.H)
+    if (adhesion_tables_.size() != solids_.size() || adhesion_tables_.front().support() != in.H) {
       adhesion_tables_ = make_adhesion_tables(solids_, in.H);
+      for (const std::string& w : adhesion_warnings(solids_, in.H)) Log::info("warning: " + w);
+    }
     add_solid_adhesion(n, in.x, solids_, adhesion_tables_, time, params_.adhesion * in.gamma_akinci * params_.density, a);
   }
 }

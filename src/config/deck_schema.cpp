@@ -197,7 +197,7 @@ std::vector<KeySpec> declare_schema() {
     real   ("bulk.surface_tension",    "N/m", "0.072", ">= 0", "γ", "surface tension (Akinci et al. 2013 cohesion + curvature)"),
     real   ("bulk.surface_tension_calibration", "1", "0.49", "> 0", "s", "Akinci's γ_A = s·γ/(4ρ₀²H²J), J = 21/28160 (Kirkwood–Buff); s is calibrated by the Laplace test, docs/validation/bulk.md (dimensionless)"),
     real   ("bulk.curvature_weight",   "1", "0.005", ">= 0", "w_c", "weight of Akinci's curvature term −γ_A w_c (m_j/H³)(n_i − n_j) (dimensionless)"),
-    real   ("bulk.adhesion",           "1", "0", ">= 0", "β", "Akinci adhesion of bulk particles to the solids of `boundaries` (planes, tubes, rims), β_A = β γ_A (dimensionless; needs bulk.surface_tension > 0); a = −β γ_A ρ0 g(φ) ∇φ within the bulk support, src/bulk/bulk_adhesion.hpp"),
+    real   ("bulk.adhesion",           "1", "0", ">= 0", "β", "Akinci adhesion of bulk particles to the surfaces of the solids of `boundaries` (planes, tubes, rims), β_A = β γ_A (dimensionless; needs bulk.surface_tension > 0, an error otherwise); Akinci's boundary-sample sum in its surface continuum limit, a = −β γ_A ρ0 g(φ) ∇φ within the bulk support, src/bulk/bulk_adhesion.hpp"),
     real   ("bulk.kernel_radius",      "1", "2.3", "[1.5, 6]", "", "kernel support radius in particle spacings (2.3: about 50 neighbours)"),
     vector3("bulk.gravity",            "m/s²", "[0, 0, 0]", "g", "gravitational acceleration of the bulk particles"),
   });
@@ -211,7 +211,7 @@ std::vector<KeySpec> declare_schema() {
     real   ("transitions.curvature_threshold", "1/m", "0", ">= 0", "κ₀", "a film particle with |2κ_c| above this goes to the bulk; 0 switches the criterion off"),
     integer("transitions.min_neighbors",      "2", ">= 0", "a film particle with fewer film neighbours within the support H goes to the bulk (the paper's n_i < 2)"),
     real   ("transitions.max_half_thickness", "m", "0", ">= 0", "h", "a film particle whose half-thickness h exceeds this goes to the bulk (the authors' dripping mode, Fig. 14); 0 switches the criterion off"),
-    real   ("transitions.max_thickness_ratio", "1", "0", ">= 0", "", "a film particle whose half-thickness h exceeds this many times the film's mean h goes to the bulk (the thickened rim of a retracting hole, Fig. 5; dimensionless); 0 switches the criterion off"),
+    real   ("transitions.max_thickness_ratio", "1", "0", ">= 0", "", "a film particle whose half-thickness h exceeds this many times the mean h of the film's free (not rim-pinned) particles goes to the bulk (the thickened rim of a retracting hole, Fig. 5; a tfsph addition, docs/validation/rupture.md; dimensionless); 0 switches the criterion off, otherwise it must be > 1"),
     real   ("transitions.merge_radius",       "1", "2", "> 0", "", "a bulk particle merges with its nearest film particle within this many bulk spacings ..."),
     real   ("transitions.merge_distance",     "1", "0.5", "> 0", "", "... when its offset along that particle's normal is below this many bulk spacings (dimensionless)"),
     real   ("transitions.puncture.time",      "s", "-1", "", "", "time of the scripted puncture (Fig. 5); negative: none"),

@@ -32,11 +32,22 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
   p.puncture.center = deck.vector3("transitions.puncture.center");
   p.puncture.radius = deck.real("transitions.puncture.radius");
   p.puncture.speed = deck.real("transitions.puncture.speed");
+  // 0 < r <= 1 would take a film of uniform h (h̄ = h) whole, and every step after it the thickest
+  // part of what is left: the film empties in a cascade.
+  if (!(p.max_thickness_ratio == 0.0 || p.max_thickness_ratio > 1.0))
+    throw Error(deck.origin("transitions.max_thickness_ratio") + ": transitions.max_thickness_ratio (" +
+                std::to_string(p.max_thickness_ratio) +
+                ") must be 0 (off) or > 1: a ratio <= 1 sends the film's average particle to the bulk, and then the next");
   if (p.merge_distance > p.merge_radius)
     throw Error(deck.origin("transitions.merge_distance") + ": transitions.merge_distance (" +
                 std::to_string(p.merge_distance) + " bulk spacings) exceeds transitions.merge_radius (" +
                 std::to_string(p.merge_radius) + "): the normal offset can never be larger than the distance");
   return p;
+}
+
+double relative_thickness_limit(double ratio, double h_total, double count) {
+  if (!(ratio > 0.0) || !(count > 0.0)) return std::numeric_limits<double>::infinity();
+  return ratio * h_total / count;
 }
 
 void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, const double* two_kappa_c,
@@ -189,14 +200,18 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
     // limit on every rank count).
     double limit = params.max_half_thickness > 0.0 ? params.max_half_thickness : std::numeric_limits<double>::infinity();
     if (params.max_thickness_ratio > 0.0) {
+      // h̄ over the free particles only: pinned rim particles (boundary != 0) never leave, and a
+      // wire's meniscus would bias the mean of the film that can.
       ExactAccumulator h_sum[2];
       const double* h = F.data(ff.h);
+      const double* boundary = F.data(ff.boundary);
       for (size_t i = 0; i < F.n_owned(); ++i) {
+        if (boundary[i] != 0.0) continue;
         h_sum[0].add(h[i]);
         h_sum[1].add(1.0);
       }
       context.sum(h_sum);
-      if (h_sum[1].value() > 0.0) limit = std::min(limit, params.max_thickness_ratio * h_sum[0].value() / h_sum[1].value());
+      limit = std::min(limit, relative_thickness_limit(params.max_thickness_ratio, h_sum[0].value(), h_sum[1].value()));
     }
     mark_film_to_bulk(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.two_kappa_c), F.data(ff.boundary),
                       context.neighbors(kFilm), film.neighbor_rule(), params.curvature_threshold, params.min_neighbors,

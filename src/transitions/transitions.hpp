@@ -7,8 +7,8 @@
 // (film/film_neighbors.hpp rule) within the support H, or, when transitions.max_half_thickness
 // > 0, when its half-thickness h exceeds it (the authors' dripping mode: gravity drains the film
 // into a thick pendant drop at the bottom, which leaves as bulk), or, when
-// transitions.max_thickness_ratio r > 0, when h > r h̄ with h̄ the mean h of the whole film (exact
-// global sum): the thickened rim of a retracting hole (bubble rupture), whose film thickens as a
+// transitions.max_thickness_ratio r > 0 (r must be > 1), when h > r h̄ with h̄ the mean h of the
+// film's free particles (boundary == 0; exact global sum): the thickened rim of a retracting hole (bubble rupture), whose film thickens as a
 // whole as it contracts, so an absolute limit would take all of it at once. The bulk particle keeps the id, x and u,
 // takes the whole mass 2m (film particles carry the half mass), the surfactant amount (V/h)Γ [m²]
 // and thickness_nm = 2ĥ·1e9 (for colour).
@@ -58,6 +58,10 @@ struct TransitionParams {
 TransitionParams transition_params_from_deck(const Deck& deck);
 
 // --- plain functions --------------------------------------------------------------------------
+
+// The relative thickness limit r·h_total/count (r = transitions.max_thickness_ratio, h_total and
+// count the global sum of h and number of free film particles); +inf when r = 0 or the film is empty.
+double relative_thickness_limit(double ratio, double h_total, double count);
 
 // out[i] = 1 when owned film particle i meets the film → bulk criteria (rim particles never do).
 // h/max_half_thickness: optional thickness criterion h_i > max_half_thickness (off when 0 or null).

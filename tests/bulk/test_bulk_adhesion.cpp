@@ -1,38 +1,74 @@
 // Unit tests of the bulk particles' adhesion to implicit solids (Akinci et al. 2013 eqs. 6–7 in the
-// continuum limit, bulk/bulk_adhesion.hpp).
+// continuum limit of a surface sample layer with V_k = 1/Σ_l W_kl, bulk/bulk_adhesion.hpp): the
+// tables against Akinci's discrete sum over sampled surface points at two sampling densities.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <numbers>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "bulk/bulk_adhesion.hpp"
+#include "bulk/bulk_kernels.hpp"
+#include "bulk/bulk_params.hpp"
+#include "config/deck.hpp"
+#include "core/error.hpp"
 
 namespace tfsph {
 namespace {
 
 constexpr double kH = 0.01;  // support [m]
 
-// Akinci's own sum over boundary samples (eq. 6 with β_A m_i = 1, Ψ_k = ρ0 V_k, ρ0 = 1): samples
-// at the centres of the cubes of side `d` whose centre lies inside the solid; returns the force
-// component along `dir`. `inside(y)` tells whether y is in the solid; H the support.
-template <class Inside>
-double sample_sum(const double* x, const double* dir, double d, double H, Inside inside) {
-  const int reach = static_cast<int>(std::ceil(H / d)) + 1;
+// Akinci's own sum over boundary samples (eq. 6 with β_A m_i = 1, ρ0 = 1): Ψ_k = V_k =
+// 1/Σ_l W(x_k − x_l) over all the samples l (Akinci et al. 2012, W the bulk's cubic spline), brute
+// force; returns the force's component along −dir (towards the solid: the positive g). The
+// samples must cover 2H about x, so that every sample within H of x has all its neighbours.
+double akinci_sample_sum(const double* x, const double* dir, const std::vector<std::array<double, 3>>& samples, double H) {
   double sum = 0.0;
-  for (int a = -reach; a <= reach; ++a)
-    for (int b = -reach; b <= reach; ++b)
-      for (int c = -reach; c <= reach; ++c) {
-        const double y[3] = {x[0] + (a + 0.5) * d, x[1] + (b + 0.5) * d, x[2] + (c + 0.5) * d};
-        if (!inside(y)) continue;
-        const double e[3] = {x[0] - y[0], x[1] - y[1], x[2] - y[2]};
-        const double r = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-        const double A = bulk::akinci_adhesion_kernel(r, H);
-        if (A == 0.0) continue;
-        // F = −Σ Ψ A r̂; its component along −dir (towards the solid) is the positive g.
-        sum += A * (e[0] * dir[0] + e[1] * dir[1] + e[2] * dir[2]) / r * d * d * d;
-      }
+  for (const auto& k : samples) {
+    const double e[3] = {x[0] - k[0], x[1] - k[1], x[2] - k[2]};
+    const double r = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    const double A = bulk::akinci_adhesion_kernel(r, H);
+    if (A == 0.0) continue;
+    double w = 0.0;
+    for (const auto& l : samples)
+      w += bulk::cubic_spline3d(std::sqrt((k[0] - l[0]) * (k[0] - l[0]) + (k[1] - l[1]) * (k[1] - l[1]) + (k[2] - l[2]) * (k[2] - l[2])), H);
+    sum += A * (e[0] * dir[0] + e[1] * dir[1] + e[2] * dir[2]) / r / w;
+  }
   return sum;
+}
+
+// Samples of spacing d on the plane z = 0 within `reach` of (cx, cy) (a square grid through the origin).
+std::vector<std::array<double, 3>> plane_samples(double d, double cx, double cy, double reach) {
+  std::vector<std::array<double, 3>> out;
+  const int n = static_cast<int>(std::ceil(reach / d)) + 1;
+  const int i0 = static_cast<int>(std::round(cx / d)), j0 = static_cast<int>(std::round(cy / d));
+  for (int i = i0 - n; i <= i0 + n; ++i)
+    for (int j = j0 - n; j <= j0 + n; ++j) {
+      const double u = i * d, v = j * d;
+      if ((u - cx) * (u - cx) + (v - cy) * (v - cy) <= reach * reach) out.push_back({u, v, 0.0});
+    }
+  return out;
+}
+
+// Samples of spacing about d on the surface of a ring (centre line radius R in z = 0, wire radius
+// a; a = 0: on the centre line) within `reach` of the point (R, 0, 0) along the ring.
+std::vector<std::array<double, 3>> ring_samples(double R, double a, double d, double reach) {
+  std::vector<std::array<double, 3>> out;
+  const int n_around = a > 0.0 ? std::max(3, static_cast<int>(std::lround(2.0 * std::numbers::pi * a / d))) : 1;
+  const int n_along = static_cast<int>(std::ceil(reach / d));
+  for (int j = -n_along; j <= n_along; ++j) {
+    const double angle = j * d / R;
+    for (int k = 0; k < n_around; ++k) {
+      const double theta = 2.0 * std::numbers::pi * k / n_around;
+      const double rho = R + a * std::cos(theta);
+      out.push_back({rho * std::cos(angle), rho * std::sin(angle), a * std::sin(theta)});
+    }
+  }
+  return out;
 }
 
 ImplicitSolid floor_plane() {
@@ -60,60 +96,118 @@ TEST(BulkAdhesion, KernelHasAkincisSupportAndScaling) {
               1e-12 * bulk::akinci_adhesion_kernel(0.6 * kH, kH));
 }
 
-TEST(BulkAdhesion, PlaneMatchesAkincisSampleSum) {
+TEST(BulkAdhesion, PlaneTableIsTheLimitOfAkincisSurfaceSampleSum) {
   const SolidAdhesionTable table(floor_plane(), kH);
   const double up[3] = {0.0, 0.0, 1.0};
-  // Samples of side H/40 (~1.3e5 in reach). Halving the side changes the sums by < 0.3% of g(0),
-  // so 1% of g(0) bounds the sampling error of the reference plus the table's interpolation.
-  const double d = kH / 40.0;
-  const double g0 = table(0.0);
-  EXPECT_GT(g0, 0.0);
-  for (double delta : {0.0, 0.15, 0.3, 0.45, 0.6, 0.8, 0.95}) {
-    const double x[3] = {0.0, 0.0, delta * kH};
-    const double ref = sample_sum(x, up, d, kH, [](const double* y) { return y[2] < 0.0; });
-    EXPECT_NEAR(table(delta * kH), ref, 0.01 * g0) << "φ/H = " << delta;
+  // The normalisation's integrals: ∫_plane W dA = 1.4/H, ∫_line W dt = 6/(π H²) (by quadrature).
+  {
+    const int cells = 100000;
+    double plane = 0.0, line = 0.0;
+    for (int c = 0; c < cells; ++c) {
+      const double s = (c + 0.5) * kH / cells;
+      plane += 2.0 * std::numbers::pi * s * bulk::cubic_spline3d(s, kH) * kH / cells;
+      line += 2.0 * bulk::cubic_spline3d(s, kH) * kH / cells;
+    }
+    EXPECT_NEAR(bulk::plane_kernel_integral(kH), plane, 1e-8 * plane);
+    EXPECT_NEAR(bulk::line_kernel_integral(kH), line, 1e-8 * line);
   }
-  // Deeper than H/2 only part of the shell H/2 < r < H reaches the solid: g falls monotonically.
-  for (double delta = 0.0; delta < 0.99; delta += 0.05) EXPECT_GE(table(delta * kH), table((delta + 0.05) * kH));
+  double g_max = 0.0;
+  for (int k = 0; k <= 100; ++k) g_max = std::max(g_max, table(k * kH / 100.0));
+  // Continuum values: peak 4.96e-3 near φ = 0.54 H (bulk_adhesion.hpp), 0 on the surface.
+  EXPECT_NEAR(g_max, 4.96e-3, 0.01e-3);
+  EXPECT_EQ(table(0.0), 0.0);
+  for (double delta : {0.1, 0.3, 0.45, 0.55, 0.7, 0.85, 0.95}) {
+    // A particle off the samples' symmetry lines; Akinci's sum at sample spacings H/6 and H/12.
+    // Measured: the two differ by up to 2.3% of the peak (at φ = 0.3 H; the annulus H/2 < r < H
+    // holds few samples at H/6), the finer one is within 0.4% of the table. Bounds: 3% and 1%.
+    const double x[3] = {0.31 * kH, 0.17 * kH, delta * kH};
+    const double coarse = akinci_sample_sum(x, up, plane_samples(kH / 6.0, x[0], x[1], 2.1 * kH), kH);
+    const double fine = akinci_sample_sum(x, up, plane_samples(kH / 12.0, x[0], x[1], 2.1 * kH), kH);
+    EXPECT_NEAR(coarse, fine, 0.03 * g_max) << "φ/H = " << delta;
+    EXPECT_NEAR(table(delta * kH), fine, 0.01 * g_max) << "φ/H = " << delta;
+  }
+  // Beyond the peak only part of the shell H/2 < r < H reaches the plane: g falls to 0 at H.
+  for (double delta = 0.55; delta < 0.99; delta += 0.05) EXPECT_GE(table(delta * kH), table((delta + 0.05) * kH));
   EXPECT_EQ(table(kH), 0.0);
   EXPECT_EQ(table(1.5 * kH), 0.0);
   EXPECT_GT(table(0.99 * kH), 0.0);
-  // Inside the wall the surface value holds.
-  EXPECT_EQ(table(-0.3 * kH), g0);
+  // Inside the wall the surface value (0) holds.
+  EXPECT_EQ(table(-0.3 * kH), 0.0);
 }
 
-TEST(BulkAdhesion, WireMatchesAkincisSampleSum) {
-  // A circular rim of radius 1 m (≫ H) with the dripping deck's wire: a = 1.5 mm against H = 9.2 mm.
-  const double H = 0.0092, a = 0.0015;
-  ImplicitSolid rim;
-  rim.type = SolidType::kCircularRim;
-  rim.name = "rim";
-  rim.center = {0.0, 0.0, 0.0};
-  rim.axis = {0.0, 0.0, 1.0};
-  rim.radius = 1.0;
-  rim.wire_radius = a;
-  const SolidAdhesionTable table(rim, H);
+TEST(BulkAdhesion, WireTablesAreTheLimitOfAkincisSurfaceSampleSum) {
+  // A circular rim of radius 1 m (≫ H) with the dripping deck's wire, a = 1.5 mm against H = 9.2 mm,
+  // and the schema's default wire_radius 0 (a line).
+  const double H = 0.0092, R = 1.0;
   const SolidAdhesionTable plane(floor_plane(), H);
-  // The sample sum with the ring's own inside test, samples of a/10 (halving them changes the
-  // sums by < 1%; the ring's curvature over H, H/R ~ 1%, is below that too): 3% of g's maximum.
-  const double d = a / 10.0;
-  double g_max = 0.0;
-  for (int k = 0; k <= 100; ++k) g_max = std::max(g_max, table(k * H / 100.0));
-  const double outward[3] = {1.0, 0.0, 0.0};
-  auto inside = [&](const double* y) {
-    const double rho = std::sqrt(y[0] * y[0] + y[1] * y[1]);
-    return (rho - 1.0) * (rho - 1.0) + y[2] * y[2] < a * a;
-  };
-  for (double phi_over_H : {0.0, 0.1, 0.3, 0.5, 0.7}) {
-    const double x[3] = {1.0 + a + phi_over_H * H, 0.0, 0.0};
-    const double ref = sample_sum(x, outward, d, H, inside);
-    EXPECT_NEAR(table(phi_over_H * H), ref, 0.03 * g_max) << "φ/H = " << phi_over_H;
+  double plane_max = 0.0;
+  for (int k = 0; k <= 100; ++k) plane_max = std::max(plane_max, plane(k * H / 100.0));
+  for (double a : {0.0, 0.0015}) {
+    ImplicitSolid rim;
+    rim.type = SolidType::kCircularRim;
+    rim.name = "rim";
+    rim.radius = R;
+    rim.wire_radius = a;
+    const SolidAdhesionTable table(rim, H);
+    double g_max = 0.0;
+    for (int k = 0; k <= 100; ++k) g_max = std::max(g_max, table(k * H / 100.0));
+    // A wire pulls a good fraction of what a plane does (measured 0.64 for the line, 0.75 for
+    // a = 1.5 mm), not a few percent: V_k = 1/ΣW does not count the solid's thickness.
+    EXPECT_GT(g_max, 0.5 * plane_max) << a;
+    EXPECT_LT(g_max, 1.0 * plane_max) << a;
+    // Akinci's sum at sample spacings H/6 and H/12 (along the ring and around the wire: 6 and 12
+    // samples around a = 1.5 mm). Measured: they differ by up to 2.7% of g's peak (a line sampled
+    // at H/6 has ~10 samples in reach of A's annulus), the finer one is within 1.7% of the table.
+    // Bounds: 4% and 2.5%.
+    const double outward[3] = {1.0, 0.0, 0.0};
+    for (double phi_over_H : {0.1, 0.3, 0.5, 0.6, 0.7, 0.9}) {
+      const double x[3] = {R + a + phi_over_H * H, 0.0, 0.0};
+      const double coarse = akinci_sample_sum(x, outward, ring_samples(R, a, H / 6.0, 2.1 * H), H);
+      const double fine = akinci_sample_sum(x, outward, ring_samples(R, a, H / 12.0, 2.1 * H), H);
+      EXPECT_NEAR(coarse, fine, 0.04 * g_max) << "a = " << a << ", φ/H = " << phi_over_H;
+      EXPECT_NEAR(table(phi_over_H * H), fine, 0.025 * g_max) << "a = " << a << ", φ/H = " << phi_over_H;
+    }
+    EXPECT_EQ(table(H), 0.0);
   }
-  // A wire thinner than H/2 pulls hardest from about 3H/4 (A vanishes below H/2), and far less
-  // than a plane: ~ its cross-section πa² against the half-ball's H³.
-  EXPECT_LT(table(0.0), table(0.5 * H));
-  EXPECT_LT(g_max, 0.5 * plane(0.0));
-  EXPECT_EQ(table(H), 0.0);
+  // A thin cylinder tends to the line.
+  ImplicitSolid thin, line;
+  thin.type = line.type = SolidType::kCircularRim;
+  thin.radius = line.radius = R;
+  thin.wire_radius = 1e-4 * H;
+  const SolidAdhesionTable t_thin(thin, H), t_line(line, H);
+  for (double phi_over_H : {0.3, 0.6, 0.8}) EXPECT_NEAR(t_thin(phi_over_H * H), t_line(phi_over_H * H), 1e-3 * t_line(0.6 * H));
+}
+
+TEST(BulkAdhesion, WarnsAboutTightlyCurvedSolids) {
+  ImplicitSolid tube, ring, big;
+  tube.type = SolidType::kTube;
+  tube.name = "tube";
+  tube.radius = 0.05;
+  ring.type = SolidType::kCircularRim;
+  ring.name = "ring";
+  ring.radius = 0.2;
+  big.type = SolidType::kSquareFrame;
+  big.name = "frame";
+  big.radius = 0.2;
+  const auto w = adhesion_warnings({floor_plane(), tube, ring, big}, 0.01);
+  ASSERT_EQ(w.size(), 1u);  // the tube, R = 5 H; the others are 20 H
+  EXPECT_NE(w[0].find("tube"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("bulk.adhesion"), std::string::npos) << w[0];
+}
+
+TEST(BulkAdhesion, AdhesionWithoutSurfaceTensionIsADeckError) {
+  // β is relative to γ_A ∝ γ: with γ = 0 it would silently do nothing.
+  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: bulk_block}\nbulk:\n";
+  EXPECT_NO_THROW(bulk_params_from_deck(Deck::from_text(head + "  adhesion: 1\n", "b.yaml")));
+  EXPECT_NO_THROW(bulk_params_from_deck(Deck::from_text(head + "  surface_tension: 0\n", "b.yaml")));
+  try {
+    bulk_params_from_deck(Deck::from_text(head + "  surface_tension: 0\n  adhesion: 0.5\n", "b.yaml"));
+    ADD_FAILURE() << "accepted adhesion without surface tension";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("b.yaml:6"), std::string::npos) << m;
+    EXPECT_NE(m.find("bulk.adhesion"), std::string::npos) << m;
+  }
 }
 
 TEST(BulkAdhesion, ParticlesNearAPlaneArePulledOntoItAndNotBeyondTheSupport) {
@@ -131,7 +225,8 @@ TEST(BulkAdhesion, ParticlesNearAPlaneArePulledOntoItAndNotBeyondTheSupport) {
     EXPECT_LT(a[3 * i + 2], 0.0) << i;  // towards the wall (−n)
     EXPECT_DOUBLE_EQ(a[3 * i + 2], -coefficient * tables[0](x[3 * i + 2]));
   }
-  EXPECT_LT(a[2], a[5]);  // nearer pulls harder
+  EXPECT_LT(a[5], a[8]);  // near the peak (0.54 H) harder than near the support's edge
+  EXPECT_LT(a[5], a[2]);  // and harder than close to the surface (g(0) = 0: the samples lie beside it)
   EXPECT_EQ(a[9], 0.0);
   EXPECT_EQ(a[10], 0.0);
   EXPECT_EQ(a[11], 0.0);  // beyond the support: nothing

@@ -181,13 +181,20 @@ TEST(BulkRelaxation, AdhesionPullsADropOntoAPlane) {
   off.run_steps(200);
   serial.run_steps(200);
   const BulkDiagnostics a = on.solver.diagnostics(on.engine), b = off.solver.diagnostics(off.engine);
-  // Pulled down: the momentum gained is Σ m a_adh dt over the steps, about −1.5e-6 kg·m/s measured
-  // (the bottom layer, 36 of 216 particles of ~5e-7 kg, at β γ_A ρ0 g(0.4 H) ≈ 1–2 m/s² for
-  // 0.006 s). Without adhesion the wall correction alone acts, and upwards (the rounding cube
-  // bulges onto the plane): +1.2e-7 measured. So the adhesive run must end at least 5e-7 kg·m/s
-  // (a third of the pull) below the other, and downwards.
+  // Pulled down. The estimate: β γ_A ρ0 = 3220 m/s² (γ_A = s γ/(4ρ0²H²J) = 3.22 m⁴/(kg s²) at
+  // H = 1.92 mm); the bottom layer (36 particles of m ≈ ρ0Δx³ = 5.8e-7 kg) starts at φ = 0.4 H,
+  // g = 3.88e-3 → 12.5 m/s², the second at 0.835 H, g = 2.5e-3 → 8.0 m/s², the third beyond H.
+  // 200 steps are 0.0125 s. Held at those rates the pull would give 36 m (12.5 + 8.0) 0.0125 =
+  // 5.3e-6 kg·m/s; but the bottom layer reaches the wall stop (φ = 0.5 Δx, 0.35 mm lower) after
+  // √(2·0.35e-3/12.5) ≈ 7.5 ms, and the wall correction takes its normal momentum, so at least
+  // that layer's pull until contact, 36 m 12.5 · 7.5e-3 = 2.0e-6, remains (measured −3.05e-6;
+  // +1.2e-7 without adhesion, the wall correction alone, upwards as the rounding cube bulges onto
+  // the plane). Bounds: at least 1.5e-6 (3/4 of the contact estimate) below the β = 0 run, and
+  // less than 8e-6 (1.5× the unimpeded two-layer pull, layers moving into g's peak at 0.54 H): the
+  // pull scaled by 1/3 or by 3 (a normalisation error of that size) fails one of them.
   EXPECT_LT(a.momentum[2], 0.0);
-  EXPECT_LT(a.momentum[2], b.momentum[2] - 5e-7);
+  EXPECT_LT(a.momentum[2], b.momentum[2] - 1.5e-6);
+  EXPECT_GT(a.momentum[2], -8e-6);
   EXPECT_LT(a.centre[2], start.centre[2]);
   EXPECT_LT(a.centre[2], b.centre[2]);
   // Sideways the plane pulls nothing (the pull is along its normal; the drop is symmetric to rounding).
@@ -198,8 +205,9 @@ TEST(BulkRelaxation, AdhesionPullsADropOntoAPlane) {
   ASSERT_EQ(xs.size(), xp.size());
   EXPECT_EQ(std::memcmp(xs.data(), xp.data(), sizeof(double) * xs.size()), 0);
   if (int rank = 0; MPI_Comm_rank(MPI_COMM_WORLD, &rank) == MPI_SUCCESS && rank == 0)
-    std::printf("adhesion: momentum_z %.3g kg m/s (off: %.3g), centre z %.4g -> %.4g m (off: %.4g)\n", a.momentum[2],
-                b.momentum[2], start.centre[2], a.centre[2], b.centre[2]);
+    std::printf("adhesion: momentum_z %.3g kg m/s (off: %.3g), centre z %.4g -> %.4g m (off: %.4g), %.4g s, coefficient %.4g m/s^2\n",
+                a.momentum[2], b.momentum[2], start.centre[2], a.centre[2], b.centre[2], on.time,
+                sticky.adhesion * on.solver.gamma_akinci() * sticky.density);
 }
 
 }  // namespace

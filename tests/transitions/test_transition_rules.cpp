@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "config/deck.hpp"
+#include "core/error.hpp"
 #include "transitions/transitions.hpp"
 
 namespace tfsph {
@@ -69,6 +72,39 @@ TEST(TransitionRules, FilmToBulkByThickness) {
   mark_film_to_bulk(n, p.x.data(), p.n.data(), p.kappa.data(), p.boundary.data(), p.list, {1.5, 0.2}, 0.0, 2, out,
                     h.data(), 0.0);
   for (size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], i == 25 ? 1 : 0) << i;
+}
+
+TEST(TransitionRules, RelativeThicknessLimitIsRTimesTheMeanAndNeedsRAboveOne) {
+  // The limit r·h̄ (h̄ = Σh / count over the free particles), +inf when off or the film is empty.
+  EXPECT_DOUBLE_EQ(relative_thickness_limit(1.25, 4.0e-6, 4.0), 1.25e-6);
+  EXPECT_TRUE(std::isinf(relative_thickness_limit(0.0, 4.0e-6, 4.0)));
+  EXPECT_TRUE(std::isinf(relative_thickness_limit(1.25, 0.0, 0.0)));
+  // With it, a uniform film (h = h̄) keeps every particle and one 30% above the mean leaves.
+  Patch p = patch();
+  const size_t n = p.kappa.size();
+  std::vector<double> h(n, 1e-6);
+  h[7] = 1.3e-6;
+  double total = 0.0;
+  for (double v : h) total += v;
+  std::vector<char> out;
+  mark_film_to_bulk(n, p.x.data(), p.n.data(), p.kappa.data(), p.boundary.data(), p.list, {1.5, 0.2}, 0.0, 2, out,
+                    h.data(), relative_thickness_limit(1.25, total, double(n)));
+  for (size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], (i == 7 || i == 25) ? 1 : 0) << i;
+  // The deck rule: r = 0 (off) or r > 1; 0 < r <= 1 would take the average particle, then the
+  // next: an error naming the key and its place in the deck.
+  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
+  for (const char* ok : {"0", "1.1", "2"})
+    EXPECT_NO_THROW(transition_params_from_deck(Deck::from_text(head + "  max_thickness_ratio: " + ok + "\n", "t.yaml"))) << ok;
+  for (const char* bad : {"0.5", "1", "1.0"}) {
+    try {
+      transition_params_from_deck(Deck::from_text(head + "  max_thickness_ratio: " + bad + "\n", "t.yaml"));
+      ADD_FAILURE() << "accepted max_thickness_ratio " << bad;
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("t.yaml:5"), std::string::npos) << m;
+      EXPECT_NE(m.find("transitions.max_thickness_ratio"), std::string::npos) << m;
+    }
+  }
 }
 
 TEST(TransitionRules, MergeTakesTheNearestWithTiesToTheLowerId) {

@@ -5,8 +5,9 @@
   rupture    the punctured bubble (film -> bulk) at 1, 2 and 3 ranks: bitwise equal, mass and
              momentum exact through the transfers;
   rupture_rim  the same with the rim criterion (transitions.max_thickness_ratio) firing: rim
-             particles beyond the punctured ones leave, from the hole's edge, at 1, 2 and 3 ranks
-             bitwise equal (the limit uses the film's mean h, an exact global sum);
+             particles beyond the punctured ones (counted at the puncture step) leave, from the
+             hole's edge (picked by id), at 1, 2 and 3 ranks bitwise equal (the limit uses the
+             film's mean h, an exact global sum); with the ratio 0 only the punctured leave;
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -42,9 +43,11 @@ RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
 
 # The reduced rupture with a low rim limit (1.1× the mean h), so the rim sheds within 0.6 s at
-# 1200 particles (the deck's 1.25 fires from 0.54 s at 4000).
-RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.2",
+# 1200 particles (the deck's 1.25 fires from 0.54 s at 4000); frames every 0.05 s, so one falls on
+# the puncture step.
+RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.05",
                          "-set", "transitions.max_thickness_ratio=1.1"]
+PUNCTURE_TIME = 0.05  # transitions.puncture.time of input/bubble_rupture.yaml; a frame falls on it
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
             "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
             "-set", "checkpoint.time_interval=0", "-set", "film.reseeding.enabled=false"]  # reseeding adds mass
@@ -111,26 +114,51 @@ elif scenario == "rupture":
         other = leg(np, RUPTURE, f"np{np}")
         t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture at {np} ranks bitwise equal to 1 rank")
 elif scenario == "rupture_rim":
+    def puncture_state(outdir):
+        """(punctured count, bulk ids) right after the puncture: the first diagnostics row with a
+        film -> bulk transfer must be the puncture step's (t = puncture time; frames fall on it)."""
+        r = [x for x in rows(outdir) if float(x["transfers_film_to_bulk"]) > 0]
+        t.check(len(r) > 0 and abs(float(r[0]["time_s"]) - PUNCTURE_TIME) < 1e-12,
+                f"{outdir}: the first transfers are the puncture's, at t = {PUNCTURE_TIME} s",
+                r[0]["time_s"] if r else "no transfers")
+        frame = None
+        for path in sorted(glob.glob(os.path.join(outdir, "frames", "frame_*.h5"))):
+            with h5py.File(path, "r") as f:
+                if abs(float(f.attrs["time"]) - PUNCTURE_TIME) < 1e-12:
+                    frame = set(f["bulk/id"][:].tolist())
+        t.check(frame is not None, f"{outdir}: a frame at the puncture time")
+        return int(float(r[0]["transfers_film_to_bulk"])) if r else 0, frame or set()
+
     ref = leg(1, RUPTURE_RIM, "np1")
     n = conservation(ref, "film_to_bulk", "rupture_rim")
-    with h5py.File(os.path.join(ref, "frames", "frame_000001.h5"), "r") as f:
-        punctured = len(f["bulk/id"])  # frame 1 (0.2 s): the puncture only, before any rim shedding
+    punctured, ids_after_puncture = puncture_state(ref)
+    t.check(len(ids_after_puncture) == punctured, "rupture_rim: the frame at the puncture holds the punctured particles",
+            f"{len(ids_after_puncture)} bulk particles, {punctured} transfers")
     with h5py.File(final_checkpoint(ref), "r") as f:
-        xf, xb = f["film/position"][:], f["bulk/position"][:]
+        xf, xb, ib = f["film/position"][:], f["bulk/position"][:], f["bulk/id"][:]
     t.check(n > punctured, f"rupture_rim: rim particles leave after the {punctured} punctured ones", f"{n:.0f} transfers")
-    # Where they are: the polar angle about the puncture axis (+x through the bubble's centre) of
-    # the bulk particles shed after the puncture lies within 3 film spacings (Δx/R = 0.1 rad) of the
-    # hole's edge (the film's smallest angle); they left from the rim and move with it.
+    # The shed particles by id: in the bulk at the end, not right after the puncture.
     import numpy  # noqa: E402
-    c = xf.mean(axis=0) * 0.0  # the bubble is centred on the origin
+    shed = numpy.array([i not in ids_after_puncture for i in ib.tolist()])
+    t.check(int(shed.sum()) == int(n) - punctured, "rupture_rim: every later transfer is a shed bulk particle",
+            f"{int(shed.sum())} shed, {int(n) - punctured} later transfers")
+    # Where they are: the polar angle about the puncture axis (+x through the bubble's centre, the
+    # origin) of the shed particles lies within 0.3 rad (3 film spacings, Δx/R = 0.1 rad each) of
+    # the hole's edge (the film's smallest angle); they left from the rim and move with it.
     def angle(x):
-        r = x - c
-        return numpy.arccos(numpy.clip(r[:, 0] / numpy.linalg.norm(r, axis=1), -1, 1))
+        return numpy.arccos(numpy.clip(x[:, 0] / numpy.linalg.norm(x, axis=1), -1, 1))
     edge = numpy.sort(angle(xf))[2]
-    ang_b = numpy.sort(angle(xb))[::-1][: int(n) - punctured]  # the punctured ones sit inside the hole
+    ang_b = angle(xb[shed])
     t.check(numpy.all(numpy.abs(ang_b - edge) < 0.3), "rupture_rim: the shed particles come from the hole's edge",
             f"edge {edge:.3f} rad, shed at {numpy.round(ang_b, 3).tolist()}")
     print(f"film -> bulk transfers: {n:.0f} ({punctured} punctured)")
+    # Control: the criterion off (max_thickness_ratio = 0), the same 0.6 s: only the punctured leave.
+    off = leg(1, RUPTURE_RIM, "ratio0", ["-set", "transitions.max_thickness_ratio=0"])
+    punctured_off, _ = puncture_state(off)
+    n_off = float(rows(off)[-1]["transfers_film_to_bulk"])
+    t.check(punctured_off > 0 and n_off == punctured_off,
+            "rupture_rim: with max_thickness_ratio = 0 only the punctured particles transfer",
+            f"{n_off:.0f} transfers, {punctured_off} punctured")
     ref_digest = digest(final_checkpoint(ref))
     for np in (2, 3):
         other = leg(np, RUPTURE_RIM, f"np{np}")
