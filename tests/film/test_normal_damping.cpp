@@ -1,6 +1,6 @@
 // Air drag on the normal motion (film/normal_damping.hpp), used by the catenoid deck: it removes
 // only the normal velocity component, leaves rim particles alone, and damps a normal oscillation
-// at the rate c/2 of a damped oscillator. (Lives here with the rim scene that needs it.)
+// at the rate c/2 of a damped oscillator.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -24,6 +24,7 @@ collective HDF5 writes of the 270 frames (every 0.02 s, needed to see the approa
 take longer than the 567-particle run itself. About 11 s on the 2-core machine (20 s under load).
 """
 import os
+import shutil
 import sys
 import tempfile
 
@@ -42,9 +43,11 @@ END = 5.4
 
 
 def main():
-    work = sys.argv[1] if len(sys.argv) > 1 else tempfile.mkdtemp(prefix="catenoid_run_")
+    temporary = len(sys.argv) <= 1
+    work = tempfile.mkdtemp(prefix="catenoid_run_") if temporary else sys.argv[1]
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "run")
+    shutil.rmtree(out, ignore_errors=True)  # frames of an earlier run must not enter the check
     code, stdout, stderr, seconds = run_tfsph.run(1, [
         os.path.join(SOURCE, "input", "catenoid.yaml"),
         "-set", "scene.spacing=0.01", "-set", f"run.end_time={END}", "-set", "run.frame_interval=0.02",
@@ -54,6 +57,10 @@ def main():
     if code == 0:
         rows = catenoid.analyse(Run(out))
         below = [r for r in rows if r["ratio"] < catenoid.LAPLACE_LIMIT]
+        if not below:
+            checks.check(False, "frames below the Laplace limit exist", f"{len(rows)} frames, none below d/D = "
+                         f"{catenoid.LAPLACE_LIMIT}")
+            checks.finish()
         for r in below:
             print(f"t = {r['time']:.2f} s  d/D = {r['ratio']:.4f}  error {r['error_mean']:.4f}  "
                   f"<|2kc|>R {r['curvature_abs_mean']:.3f}  neck/R {r['neck']:.3f}")
@@ -77,6 +84,8 @@ def main():
         print(f"largest error {worst['error_mean']:.4f} (d/D = {worst['ratio']:.3f}), Laplace limit at {limit} s, "
               f"pinch-off at {pinch} s")
     print(f"run took {seconds:.1f} s")
+    if temporary:
+        shutil.rmtree(work, ignore_errors=True)
     checks.finish()
 
 

@@ -19,15 +19,16 @@ the fit changes by 2% between the windows t >= 3 s and t >= 4 s.
 Tolerance. The deck's model gives a linear profile whose exponential refit over the fitted bins is
 0.955 L_C (docs/validation/rims.md). The discretisation steepens it: at full size, settled (μ = 8
 Pa·s, t >= 4–5.5 s), L_fit/L_C = 0.86 (slope 1.11× the model's) at Δx/R = 0.05; at Δx/R = 0.1
-(R = 0.1 m, g = 0.08 m/s²) the slope is 1.35× the model's, i.e. the excess grows about as Δx^2–2.5.
-At Δx/R = 0.08 that predicts a slope 1.28–1.35× the model's, L_fit/L_C ≈ 0.71–0.75 when settled
-(measured 0.77 in this window, still draining by 2% per second). Accept 0.6 <= L_fit/L_C <= 0.95:
-the upper end is the model's own shape (the discretisation only steepens the profile), the lower
-one leaves 15% below the settled prediction for the residual sloshing (an underdamped μ = 4 Pa·s
-run swings between 0.65 and 0.69). A factor 2 in the pressure, in g or in the −1 of eq. (20)
+(R = 0.1 m, g = 0.08 m/s²) the slope is 1.35× the model's, i.e. the excess (0.11 → 0.35, ×3.2 per
+doubling of Δx) grows about as Δx^1.7. At Δx/R = 0.08 that predicts a slope 1.24× the model's,
+L_fit/L_C ≈ 0.77 when settled (measured 0.775 in this window). Accept 0.6 <= L_fit/L_C <= 0.96:
+the upper end is just above the model's own shape refitted (0.955; the discretisation only steepens
+the profile), the lower one leaves about 20% below the predicted 0.77 for the residual sloshing (an
+underdamped μ = 4 Pa·s run swings between 0.65 and 0.69). A factor 2 in the pressure, in g or in the −1 of eq. (20)
 (L_fit/L_C ≈ 0.38 or 1.5) or an undrained film (L = ∞) fails.
 """
 import os
+import shutil
 import sys
 import tempfile
 
@@ -39,13 +40,15 @@ import newton_profile  # noqa: E402
 from tfsph_frames import Run  # noqa: E402
 
 SOURCE = run_tfsph.SOURCE_DIR
-LOW, HIGH = 0.6, 0.95
+LOW, HIGH = 0.6, 0.96
 
 
 def main():
-    work = sys.argv[1] if len(sys.argv) > 1 else tempfile.mkdtemp(prefix="newton_profile_run_")
+    temporary = len(sys.argv) <= 1
+    work = tempfile.mkdtemp(prefix="newton_profile_run_") if temporary else sys.argv[1]
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "run")
+    shutil.rmtree(out, ignore_errors=True)  # frames of an earlier run must not enter the fit
     code, stdout, stderr, seconds = run_tfsph.run(2, [
         os.path.join(SOURCE, "input", "newton_profile.yaml"),
         "-set", "scene.spacing=0.016", "-set", "film.viscosity=8", "-set", "run.end_time=4.5",
@@ -62,6 +65,8 @@ def main():
         checks.check(r["bins_fitted"] >= 6, "the profile is resolved (at least 6 bins of 2Δx fitted)", str(r["bins_fitted"]))
         checks.check(LOW <= ratio <= HIGH, f"Couder decay length: {LOW} <= L_fit/L_C <= {HIGH}", f"{ratio:.3f}")
     print(f"run took {seconds:.1f} s")
+    if temporary:
+        shutil.rmtree(work, ignore_errors=True)
     checks.finish()
 
 
