@@ -1,12 +1,15 @@
 // Film pass kernels on an evenly sampled sphere (the oscillating bubble's geometry), one rank:
 // each benchmark is one pass over all particles, reported per particle. The lists hold the
-// candidates within (1 + skin) H as the engine builds them. TFSPH_FILM_SIMD=0 in the environment
-// selects the scalar loops, so the two can be compared in one binary (results are bitwise equal).
+// candidates within (1 + skin) H as the engine builds them, with the active prefix the engine
+// adds (the candidates inside H first; TFSPH_FILM_PREFIX=0 in the environment leaves it out).
+// TFSPH_FILM_SIMD=0 selects the scalar loops, so the variants can be compared in one binary
+// (results are bitwise equal).
 //   build/benchmarks/bench_film --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Arguments: particles, kernel radius in spacings.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -18,6 +21,7 @@
 #include "film/normals.hpp"
 #include "film/transport.hpp"
 #include "geometry/analytic_surfaces.hpp"
+#include "neighbors/active_prefix.hpp"
 #include "neighbors/cell_list.hpp"
 
 using namespace tfsph;
@@ -29,6 +33,7 @@ struct Film {
   std::vector<double> x, normal, velocity, V, h, mass, pressure, gamma, vorticity, surfactant;
   std::vector<std::uint64_t> ids;
   NeighborList list;
+  NeighborList scratch;  // a copy for BM_Partition to reorder
   FilmNeighborRule rule{0.0, 0.2};
 };
 
@@ -66,6 +71,9 @@ const Film& film(size_t n, double radius_spacings) {
     f->surfactant[i] = random.uniform(i, 0, RandomStream::kTest, 6);
   }
   f->list = build_neighbor_list(f->x, n, f->ids, 1.25 * f->rule.support);
+  const char* prefix = std::getenv("TFSPH_FILM_PREFIX");
+  if (!(prefix && prefix[0] == '0')) partition_active(f->list, f->x.data(), f->ids, f->rule.support);
+  f->scratch = f->list;
   f->h.resize(n);
   compute_numerical_height(n, f->x.data(), f->normal.data(), f->V.data(), f->list, f->rule, f->h.data());
   cache.emplace_back(std::make_pair(n, radius_spacings), std::move(f));
@@ -86,6 +94,13 @@ void run(benchmark::State& state, Pass pass) {
   state.counters["candidates"] = static_cast<double>(f.list.total()) / static_cast<double>(f.n);
 }
 
+// The engine's per-step re-partition of an already partitioned list (positions unchanged here, so
+// this is the check without the merge; a step's moves re-merge few particles' lists).
+void BM_Partition(benchmark::State& s) {
+  run(s, [](const Film& f, double*) {
+    partition_active(const_cast<NeighborList&>(f.scratch), f.x.data(), f.ids, f.rule.support);
+  });
+}
 void BM_Height(benchmark::State& s) {
   run(s, [](const Film& f, double* out) {
     compute_numerical_height(f.n, f.x.data(), f.normal.data(), f.V.data(), f.list, f.rule, out);
@@ -151,6 +166,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
+BENCHMARK(BM_Partition)->Apply(sizes);
 BENCHMARK(BM_Height)->Apply(sizes);
 BENCHMARK(BM_Frames)->Apply(sizes);
 BENCHMARK(BM_Divergence)->Apply(sizes);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "neighbors/active_prefix.hpp"
 #include "neighbors/cell_list.hpp"
 #include "parallel/migration.hpp"
 
@@ -62,6 +63,7 @@ void Engine::rebuild(SpeciesState& st) {
   const double* x = st.particles.data(st.position);
   st.reference_position.assign(x, x + 3 * st.particles.n_owned());
   st.needs_rebuild = false;
+  partition_lists(st);
   ++statistics_.neighbor_builds;
 }
 
@@ -79,6 +81,17 @@ void Engine::update_ghosts(Species s, std::span<const FieldId> fields) {
   if (stale.empty()) return;
   st.halo.forward(st.particles, stale);
   for (FieldId f : stale) st.ghost_fresh[static_cast<size_t>(f)] = 1;
+  // Fresh ghost positions: the positions moved since the last partition.
+  if (std::find(stale.begin(), stale.end(), st.position) != stale.end()) partition_lists(st);
+}
+
+void Engine::partition_lists(SpeciesState& st) {
+  // The film passes loop over the candidates inside the support only (NeighborList::within).
+  // The film species only: its every loop tests the support distance the way the partition does.
+  if (st.particles.species() != Species::kFilm) return;
+  if (st.needs_rebuild || st.neighbors.n_particles() != st.particles.n_owned()) return;
+  ScopedEvent event("NeighbourPartition");
+  partition_active(st.neighbors, st.particles.data(st.position), st.particles.ids(), st.support);
 }
 
 void Engine::mark_written(Species s, std::span<const FieldId> fields) {

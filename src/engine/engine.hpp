@@ -80,6 +80,9 @@ class Engine final : public StepContext {
   SpeciesState& state(Species s);
   const SpeciesState& state(Species s) const;
   void rebuild(SpeciesState& st);
+  // Reorder the film lists' candidates inside the support first (neighbors/active_prefix.hpp)
+  // after the positions moved, owned and ghosts.
+  void partition_lists(SpeciesState& st);
   void maybe_rebalance();
   void rebalance();
 

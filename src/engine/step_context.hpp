@@ -22,6 +22,8 @@ class StepContext {
   virtual ~StepContext() = default;
   virtual ParticleSet& particles(Species s) = 0;
   // Candidates within support radius + skin (3D distance), ascending global id, self excluded.
+  // Film lists carry an active prefix (NeighborList::within): the candidates inside the support
+  // first, then the others, each run in ascending global id.
   virtual const NeighborList& neighbors(Species s) = 0;
   // Bring the ghost copies of these fields up to date (a no-op for fields already fresh).
   virtual void update_ghosts(Species s, std::span<const FieldId> fields) = 0;

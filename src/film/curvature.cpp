@@ -196,13 +196,13 @@ void compute_mean_curvature(size_t n_owned, const double* x, const double* norma
     };
     auto collect = [&] {
       terms.clear();
-      gather([&](const NeighborTerm& t) { terms.push_back(t); }, neighbors.of(i));
+      gather([&](const NeighborTerm& t) { terms.push_back(t); }, neighbors.within(i, rule.support));
     };
     double value = 0.0;
     switch (options.scheme) {
       case CurvatureScheme::kQuadraticFit:
       {
-        std::span<const std::uint32_t> list = neighbors.of(i);
+        std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
         if (vector) {
           simd::Centre c;

@@ -31,7 +31,7 @@ void add_tangential_forces(const FilmForceInput& in, unsigned terms, double* acc
     // The first candidates four at a time where the CPU allows (film_forces_blocks.hpp: the
     // same sums, bit for bit), the rest one by one.
     TangentialForceSums sums;
-    std::span<const std::uint32_t> list = in.neighbors->of(i);
+    std::span<const std::uint32_t> list = in.neighbors->within(i, in.rule.support);
     if (blocks) list = list.subspan(tangential_force_blocks(in, i, pressure, marangoni, viscous, vortical, list, sums));
     double* f_pressure = sums.pressure;
     double* grad_gamma = sums.grad_gamma;

@@ -60,6 +60,43 @@ TFSPH_AVX2 size_t laplacian_blocks(const double* x, const double* normal, const 
   }
   return k;
 }
+
+// divergence_blocks and laplacian_blocks (f = h) in one loop: the film rule, the loads of x_j,
+// n_j, A_j and |r~| once for both. Each sum takes the same lane terms in the same order as in
+// its own loop, so both are bitwise those of the two loops.
+TFSPH_AVX2 size_t divergence_laplacian_blocks(const double* x, const double* normal, const double* area,
+                                              const double* velocity, const double* f, std::span<const std::uint32_t> list,
+                                              const simd::Centre& c, const FilmKernels& kernel, const double* ui, double fi,
+                                              double& divergence, double& laplacian) {
+  const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
+  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
+  const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), f_i = _mm256_set1_pd(fi);
+  const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
+  size_t k = 0;
+  for (; k + 4 <= list.size(); k += 4) {
+    simd::Block b;
+    if (!simd::film_block(x, normal, &list[k], c, b)) continue;
+    __m256d rt[3], e[3];
+    const __m256d rt_len = simd::tangential(b.r, c.n, rt);
+    const __m256d area_j = simd::gather(area, b.j);
+    // Σ A_j (f_j − f_i) L_ij (laplacian_blocks).
+    const __m256d weight = _mm256_mul_pd(area_j, _mm256_sub_pd(simd::gather(f, b.j), f_i));
+    simd::add_lanes(laplacian, _mm256_mul_pd(weight, simd::laplacian_weight(rt_len, H, slope, floor)), b.bits);
+    // Σ A_j (u_j·ẽ1^j − u_i·ẽ1^i) W' (divergence_blocks).
+    const __m256d len = simd::tangential(b.r, b.nj, e);
+    const __m256d r_len = _mm256_sqrt_pd(simd::dot3(b.r, b.r));
+    int bits = b.bits & _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
+    bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
+    if (!bits) continue;
+    __m256d e1j[3], uj[3];
+    for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
+    simd::load3(velocity, b.j, uj);
+    const __m256d u_along = _mm256_sub_pd(simd::dot3(uj, e1j), _mm256_div_pd(simd::dot3(u, rt), rt_len));
+    const __m256d term = _mm256_mul_pd(_mm256_mul_pd(area_j, u_along), simd::spiky_derivative(rt_len, H, slope));
+    simd::add_lanes(divergence, term, bits);
+  }
+  return k;
+}
 #endif
 
 // A_j = V_j/h_j for every particle a pass can reach, evaluated once per particle rather than once
@@ -83,7 +120,7 @@ void symmetric_gradient(size_t n_owned, const double* x, const double* normal, c
     const double qi = q[i];
     double g[3] = {0.0, 0.0, 0.0};
     FilmPair pair;
-    for (std::uint32_t j : neighbors.of(i)) {
+    for (std::uint32_t j : neighbors.within(i, rule.support)) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
       double grad[3];
       kernel.spiky_gradient(pair, grad);
@@ -102,7 +139,7 @@ void difference_gradient(size_t n_owned, const double* x, const double* normal, 
   for (size_t i = 0; i < n_owned; ++i) {
     double g[3] = {0.0, 0.0, 0.0};
     FilmPair pair;
-    for (std::uint32_t j : neighbors.of(i)) {
+    for (std::uint32_t j : neighbors.within(i, rule.support)) {
       if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
       double grad[3];
       kernel.spiky_gradient(pair, grad);
@@ -156,7 +193,7 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
     const double* ui = &velocity[3 * i];
     double sum = 0.0;
     FilmPair pair;
-    std::span<const std::uint32_t> list = neighbors.of(i);
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       simd::Centre c;
@@ -194,7 +231,7 @@ void surface_laplacian(size_t n_owned, const double* x, const double* normal, co
       laplacian[i] = 0.0;
       continue;
     }
-    std::span<const std::uint32_t> list = neighbors.of(i);
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       simd::Centre c;
@@ -221,7 +258,7 @@ double laplacian_stiffness(size_t n_owned, const double* x, const double* normal
   for (size_t i = 0; i < n_owned; ++i) {
     double sum = 0.0;
     FilmPair pair;
-    std::span<const std::uint32_t> list = neighbors.of(i);
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       simd::Centre c;
@@ -236,6 +273,44 @@ double laplacian_stiffness(size_t n_owned, const double* x, const double* normal
     largest = std::max(largest, sum);
   }
   return largest;
+}
+
+void surface_divergence_and_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                                      const double* h, const double* velocity, const double* f,
+                                      const NeighborList& neighbors, const FilmNeighborRule& rule, double* divergence,
+                                      double* laplacian) {
+  if (!simd::have_avx2()) {
+    surface_divergence(n_owned, x, normal, half_volume, h, velocity, neighbors, rule, divergence);
+    surface_laplacian(n_owned, x, normal, half_volume, h, f, neighbors, rule, laplacian);
+    return;
+  }
+#if TFSPH_FILM_SIMD
+  const FilmKernels kernel(rule.support);
+  const std::vector<double> area = particle_areas(neighbor_extent(neighbors, n_owned), half_volume, h);
+  for (size_t i = 0; i < n_owned; ++i) {
+    const double* ui = &velocity[3 * i];
+    double div = 0.0, lap = 0.0;
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
+    simd::Centre c;
+    simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+    list = list.subspan(divergence_laplacian_blocks(x, normal, area.data(), velocity, f, list, c, kernel, ui, f[i], div, lap));
+    // The tails as in the two scalar loops (without rims or skip mask).
+    FilmPair pair;
+    for (std::uint32_t j : list) {
+      if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
+      double e1j[3];
+      if (!(pair.rt_len > 0.0) || !unit_tangent(pair.r, &normal[3 * j], e1j)) continue;
+      const double u_along = (vec3::dot(&velocity[3 * j], e1j) - vec3::dot(ui, pair.rt) / pair.rt_len);
+      div += area[j] * u_along * kernel.spiky_derivative(pair.rt_len);
+    }
+    for (std::uint32_t j : list) {
+      if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
+      lap += area[j] * (f[j] - f[i]) * kernel.laplacian_weight(pair.rt_len);
+    }
+    divergence[i] = div;
+    laplacian[i] = lap;
+  }
+#endif
 }
 
 }  // namespace tfsph

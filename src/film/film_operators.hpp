@@ -139,6 +139,13 @@ void surface_laplacian(size_t n_owned, const double* x, const double* normal, co
                        const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,
                        double* laplacian, const double* skip = nullptr);
 
+// surface_divergence (no rims) and surface_laplacian of f (no skip mask) in one neighbour loop:
+// the same two outputs, bit for bit, for about the cost of the divergence alone.
+void surface_divergence_and_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                                      const double* h, const double* velocity, const double* f,
+                                      const NeighborList& neighbors, const FilmNeighborRule& rule, double* divergence,
+                                      double* laplacian);
+
 // max_i Σ_j A_j 2|∇_s W_ij|/|r~_ij| over owned particles: bounds the spectrum of the discrete
 // Laplacian (Gershgorin: |λ| <= 2 × this), for the explicit time-step limits. 0 when empty.
 double laplacian_stiffness(size_t n_owned, const double* x, const double* normal, const double* half_volume,

@@ -437,13 +437,20 @@ void FilmSolver::run_preliminaries(StepContext& context, double time) {
   // With solids, the operators treat rim neighbours specially (null: every particle is fluid).
   const double* rims = has_walls() ? ps.data(fields_.boundary) : nullptr;
   compute_surface_tension(n, ps.data(fields_.surfactant), params_.gamma0, params_.gamma_a, gamma);
-  {
-    ScopedEvent event("FilmDivergence");
-    surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, rims);
-  }
-  {
-    ScopedEvent event("FilmKappaH");
-    compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h, rims);
+  if (!rims) {
+    // Without solids both in one neighbour loop (the same bits as the two calls below).
+    ScopedEvent event("FilmDivergenceKappaH");
+    surface_divergence_and_laplacian(n, x, normal, V, h, ps.data(fields_.velocity), h, nl, rule, divergence, kappa_h);
+    for (size_t i = 0; i < n; ++i) kappa_h[i] *= 0.5;  // as compute_kappa_h
+  } else {
+    {
+      ScopedEvent event("FilmDivergence");
+      surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, rims);
+    }
+    {
+      ScopedEvent event("FilmKappaH");
+      compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h, rims);
+    }
   }
   {
     ScopedEvent event("FilmCurvature");

@@ -40,7 +40,7 @@ void compute_numerical_height(size_t n_owned, const double* x, const double* nor
     const double* xi = &x[3 * i];
     const double* ni = &normal[3 * i];
     double sum = half_volume[i] * self_weight;
-    std::span<const std::uint32_t> list = neighbors.of(i);
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       simd::Centre c;

@@ -56,7 +56,7 @@ size_t compute_normals(size_t n_owned, const double* x, const NeighborList& neig
     PlaneFitAccumulator fit;
     const double self[3] = {0.0, 0.0, 0.0};
     fit.add(self, 1.0);
-    std::span<const std::uint32_t> list = neighbors.of(i);
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       // The self term as add() leaves it, then the blocks, then the rest through add().

@@ -64,7 +64,7 @@ void diffuse_fields(size_t n_owned, const double* x, const double* normal, const
     }
     const double area_i = area[i];
     FilmPair pair;
-    std::span<const std::uint32_t> list = neighbors.of(i);
+    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       simd::Centre c;

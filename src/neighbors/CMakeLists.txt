@@ -1,1 +1,1 @@
-tfsph_library(neighbors SOURCES cell_grid.cpp cell_list.cpp cross_neighbors.cpp DEPENDS tfsph_core)
+tfsph_library(neighbors SOURCES active_prefix.cpp cell_grid.cpp cell_list.cpp cross_neighbors.cpp DEPENDS tfsph_core)

@@ -4,6 +4,12 @@
 // i itself, in ascending global id. That canonical order makes every gather loop sum in the same
 // order for any rank count. Physics passes still test the actual distance: between rebuilds the
 // list is a superset of the particles inside the support.
+//
+// Active prefix (optional, partition_active in neighbors/active_prefix.hpp): the candidates of i
+// closer than the active radius at the last partition come first, then the others, each run in
+// ascending global id. A loop that accepts only candidates closer than the active radius (or a
+// smaller one) therefore sees the accepted ones in ascending id, as before; within() gives such a
+// loop just the prefix, so it skips the candidates outside the support.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -13,13 +19,25 @@ namespace tfsph {
 struct NeighborList {
   std::vector<std::uint64_t> offset;  // size n_owned + 1
   std::vector<std::uint32_t> index;   // local particle indices
+  std::vector<std::uint32_t> active;  // empty, or per owned particle the length of its active prefix
+  double active_radius2 = 0.0;        // square of the active radius (when `active` is filled)
 
   size_t n_particles() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::span<const std::uint32_t> of(size_t i) const {
     return {index.data() + offset[i], static_cast<size_t>(offset[i + 1] - offset[i])};
   }
+  // The candidates of i a loop needs that accepts only j with |x_j − x_i|² < support² (computed
+  // as (dx dx + dy dy) + dz dz with d = x_j − x_i): the active prefix when it covers that
+  // support, else the whole list. Either way the accepted candidates come in ascending id.
+  std::span<const std::uint32_t> within(size_t i, double support) const {
+    if (!active.empty() && support * support <= active_radius2) return {index.data() + offset[i], active[i]};
+    return of(i);
+  }
   size_t total() const { return index.size(); }
-  size_t bytes() const { return offset.capacity() * sizeof(std::uint64_t) + index.capacity() * sizeof(std::uint32_t); }
+  size_t bytes() const {
+    return offset.capacity() * sizeof(std::uint64_t) + index.capacity() * sizeof(std::uint32_t) +
+           active.capacity() * sizeof(std::uint32_t);
+  }
 };
 
 }  // namespace tfsph

@@ -4,6 +4,7 @@
 // a multiple of four.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -18,6 +19,7 @@
 #include "film/normals.hpp"
 #include "film/transport.hpp"
 #include "geometry/analytic_surfaces.hpp"
+#include "neighbors/active_prefix.hpp"
 #include "neighbors/cell_list.hpp"
 
 namespace tfsph {
@@ -26,6 +28,7 @@ namespace {
 struct Film {
   size_t n = 0;
   std::vector<double> x, normal, velocity, V, h, mass, pressure, gamma, vorticity, surfactant;
+  std::vector<std::uint64_t> ids;
   NeighborList list;
   FilmNeighborRule rule{0.0, 0.2};
 };
@@ -70,9 +73,9 @@ Film make_film() {
     f.vorticity[i] = random.uniform(i, 0, RandomStream::kTest, 6) - 0.5;
     f.surfactant[i] = random.uniform(i, 0, RandomStream::kTest, 7);
   }
-  std::vector<std::uint64_t> ids(f.n);
-  for (size_t i = 0; i < f.n; ++i) ids[i] = (i * 7919) % f.n;  // list order differs from memory order
-  f.list = build_neighbor_list(f.x, f.n, ids, 1.25 * f.rule.support);
+  f.ids.resize(f.n);
+  for (size_t i = 0; i < f.n; ++i) f.ids[i] = (i * 7919) % f.n;  // list order differs from memory order
+  f.list = build_neighbor_list(f.x, f.n, f.ids, 1.25 * f.rule.support);
   f.h.resize(f.n);
   compute_numerical_height(f.n, f.x.data(), f.normal.data(), f.V.data(), f.list, f.rule, f.h.data());
   return f;
@@ -112,6 +115,17 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
   expect_same_bits("laplacian", n, [&](double* out) {
     surface_laplacian(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.surfactant.data(), f.list, f.rule, out);
   });
+  expect_same_bits("divergence and laplacian in one loop", 2 * n, [&](double* out) {
+    // Against the two operators called one by one (with whichever loops are on).
+    std::vector<double> both(2 * n);
+    surface_divergence_and_laplacian(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(),
+                                     f.surfactant.data(), f.list, f.rule, both.data(), both.data() + n);
+    surface_divergence(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(), f.list, f.rule, out);
+    surface_laplacian(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.surfactant.data(), f.list, f.rule, out + n);
+    size_t differ = 0;
+    for (size_t k = 0; k < 2 * n; ++k) differ += std::memcmp(&both[k], &out[k], sizeof(double)) != 0;
+    EXPECT_EQ(differ, 0u) << "fused divergence and laplacian";
+  });
   expect_same_bits("stiffness", 1, [&](double* out) {
     out[0] = laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule);
   });
@@ -143,6 +157,118 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
       in.vorticity_confinement = 1.0;
       add_tangential_forces(in, terms, out);
     });
+  }
+}
+
+
+// Every pass's outputs, one after the other, with the given lists.
+std::vector<double> all_passes(const Film& f, const NeighborList& list) {
+  const size_t n = f.n;
+  std::vector<double> out;
+  auto take = [&](size_t size, const std::function<void(double*)>& pass) {
+    std::vector<double> v(size, 0.0);
+    pass(v.data());
+    out.insert(out.end(), v.begin(), v.end());
+  };
+  take(n, [&](double* o) { compute_numerical_height(n, f.x.data(), f.normal.data(), f.V.data(), list, f.rule, o); });
+  take(3 * n, [&](double* o) {
+    std::copy(f.normal.begin(), f.normal.end(), o);
+    compute_normals(n, f.x.data(), list, f.rule, o);
+  });
+  take(n, [&](double* o) {
+    surface_divergence(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(), list, f.rule, o);
+  });
+  take(n, [&](double* o) {
+    surface_laplacian(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.surfactant.data(), list, f.rule, o);
+  });
+  take(1, [&](double* o) { o[0] = laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule); });
+  take(n, [&](double* o) { compute_mean_curvature(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, o); });
+  take(2 * n, [&](double* o) {
+    const DiffusedField fields[2] = {{f.surfactant.data(), 1.0, o}, {f.vorticity.data(), 2.0, o + n}};
+    diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, 1e-3, fields);
+  });
+  take(3 * n, [&](double* o) {
+    FilmForceInput in;
+    in.n_owned = n;
+    in.x = f.x.data();
+    in.normal = f.normal.data();
+    in.velocity = f.velocity.data();
+    in.half_volume = f.V.data();
+    in.mass = f.mass.data();
+    in.h = f.h.data();
+    in.pressure = f.pressure.data();
+    in.gamma = f.gamma.data();
+    in.vorticity = f.vorticity.data();
+    in.neighbors = &list;
+    in.rule = f.rule;
+    in.viscosity = 1e-3;
+    in.vorticity_confinement = 1.0;
+    add_tangential_forces(in, kAllTangentialForces, o);
+  });
+  return out;
+}
+
+size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
+  size_t differ = 0;
+  for (size_t k = 0; k < a.size(); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
+  return differ;
+}
+
+// The partitioned list: same candidates; the prefix is exactly those closer than H, each run in
+// ascending id.
+void expect_partitioned(const Film& f, const NeighborList& full, const NeighborList& part) {
+  ASSERT_EQ(part.active.size(), f.n);
+  size_t bad = 0, outside = 0;
+  for (size_t i = 0; i < f.n; ++i) {
+    auto all = full.of(i), both = part.of(i);
+    const size_t p = part.active[i];
+    std::vector<std::uint32_t> a(all.begin(), all.end()), b(both.begin(), both.end());
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    bad += a != b;
+    for (size_t k = 0; k < both.size(); ++k) {
+      const double* xi = &f.x[3 * i];
+      const double* xj = &f.x[3 * both[k]];
+      const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+      bad += (dx * dx + dy * dy + dz * dz < f.rule.support * f.rule.support) != (k < p);
+      if (k + 1 < both.size() && k + 1 != p) bad += !(f.ids[both[k]] < f.ids[both[k + 1]]);
+    }
+    outside += both.size() - p;
+    EXPECT_EQ(part.within(i, f.rule.support).size(), p);
+    EXPECT_EQ(part.within(i, 1.01 * f.rule.support).size(), both.size());  // not covered: whole list
+  }
+  EXPECT_EQ(bad, 0u);
+  EXPECT_GT(outside, f.n);  // the skin holds candidates outside H, so the prefix is shorter
+}
+
+// Active prefixes (neighbors/active_prefix.hpp) leave every pass's bits unchanged, after the
+// first partition of a fresh list and after the particles moved and the list was partitioned
+// again (the merge of the previous prefix and suffix), with the vector and the scalar loops.
+TEST(FilmSimd, ActivePrefixGivesTheSameBits) {
+  Film f = make_film();
+  for (int step = 0; step < 2; ++step) {
+    if (step == 1) {
+      // Move every particle by up to 0.1 H, so candidates cross H both ways.
+      const CounterRandom random(12);
+      for (size_t i = 0; i < 3 * f.n; ++i) f.x[i] += 0.2 * f.rule.support * (random.uniform(i, 0, RandomStream::kTest, 8) - 0.5);
+    }
+    NeighborList full = f.list;
+    full.active.clear();
+    // The whole list in ascending id, as built.
+    for (size_t i = 0; i < f.n; ++i) {
+      auto span = full.of(i);
+      std::sort(full.index.begin() + static_cast<std::ptrdiff_t>(full.offset[i]),
+                full.index.begin() + static_cast<std::ptrdiff_t>(full.offset[i] + span.size()),
+                [&](std::uint32_t a, std::uint32_t b) { return f.ids[a] < f.ids[b]; });
+    }
+    partition_active(f.list, f.x.data(), f.ids, f.rule.support);
+    expect_partitioned(f, full, f.list);
+    for (const bool vector : {true, false}) {
+      simd::avx2_enabled() = vector && __builtin_cpu_supports("avx2");
+      const std::vector<double> a = all_passes(f, full), b = all_passes(f, f.list);
+      EXPECT_EQ(differing(a, b), 0u) << "step " << step << (vector ? " vector" : " scalar");
+    }
+    simd::avx2_enabled() = __builtin_cpu_supports("avx2");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <numeric>
 
@@ -114,7 +115,18 @@ void check_species(Species s, std::uint64_t n, double support) {
   for (size_t i = 0; i < p.n_owned(); i += 7) {  // every 7th particle keeps brute force cheap
     std::vector<std::uint64_t> got;
     for (std::uint32_t j : list.of(i)) got.push_back(p.ids()[j]);
-    ASSERT_EQ(got, brute_force_neighbors(s, p.ids()[i], n, radius)) << "particle id " << p.ids()[i];
+    std::vector<std::uint64_t> expected = brute_force_neighbors(s, p.ids()[i], n, radius);
+    if (s == Species::kFilm) {
+      // The film lists hold the candidates inside the support first, then the others, each run
+      // in ascending id (the active prefix, neighbors/active_prefix.hpp).
+      const std::vector<std::uint64_t> inside = brute_force_neighbors(s, p.ids()[i], n, support);
+      std::vector<std::uint64_t> outside;
+      std::set_difference(expected.begin(), expected.end(), inside.begin(), inside.end(), std::back_inserter(outside));
+      expected = inside;
+      expected.insert(expected.end(), outside.begin(), outside.end());
+      ASSERT_EQ(list.within(i, support).size(), inside.size()) << "particle id " << p.ids()[i];
+    }
+    ASSERT_EQ(got, expected) << "particle id " << p.ids()[i];
     ++checked;
   }
   std::uint64_t total_checked = checked, all = 0;
