@@ -4,7 +4,7 @@
 # (FilmSolver::open_bubbles), and the hole's edge retracts; particles whose |2κ_c| exceeds κ0 or
 # that lose their film neighbours follow into the bulk. Taylor–Culick predicts an edge speed
 # √(2γ0/(ρ·2h0)) = 0.2 m/s (docs/validation/rupture.md; film.edge_tension adds the free-edge
-# pull the paper's model lacks). Measure: /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture
+# pull the paper's model lacks; Perlin noise makes the film uneven). Measure: /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture
 #   mpirun -n 2 build/tfsph input/bubble_rupture.yaml
 schema_version: 1
 run:
@@ -16,6 +16,14 @@ scene:
   type: bubble
   radius: 0.5               # m
   film_particles: 4000      # spacing 2.8 cm
+  # Uneven film (the authors' sphere scene uses Perlin noise too, docs/validation/rupture.md
+  # "Thickness noise and filaments"): V × (1 + 0.3 n_V), m × (1 + 0.6 n_ρ), noise cells of 25 cm.
+  # The mass noise makes the Taylor–Culick speed √(2γ/(ρh)) uneven without raising h (the rim
+  # criterion below fires on h/h̄, and V noise above ~0.3 sheds thick patches far from the hole).
+  perlin:
+    volume_amplitude: 0.3
+    density_amplitude: 0.6
+    frequency: 4.0          # 1/m
   bulk:
     # Bulk spacing: sets the bulk kernel radius 2.3 × 12 mm = 2.8 cm ≈ the film spacing, so the
     # particles shed side by side along the rim see each other and cohere into droplets.

@@ -7,6 +7,7 @@
 #include "film/film_solver.hpp"
 #include "geometry/analytic_surfaces.hpp"
 #include "geometry/mesh_sampling.hpp"
+#include "geometry/perlin_noise.hpp"
 #include "geometry/triangle_mesh.hpp"
 #include "io/interference_colour.hpp"
 #include "scenes/rim_scenes.hpp"
@@ -124,7 +125,22 @@ FilmSceneParticles make_film_scene_particles(const Deck& deck) {
   } else {
     throw Error(deck.origin("scene.type") + ": unknown film scene '" + type + "'");
   }
+  apply_perlin_perturbation(deck, s);
   return s;
+}
+
+void apply_perlin_perturbation(const Deck& deck, FilmSceneParticles& s) {
+  const double av = deck.real("scene.perlin.volume_amplitude"), ad = deck.real("scene.perlin.density_amplitude");
+  if (av == 0.0 && ad == 0.0) return;
+  const double f = deck.real("scene.perlin.frequency"), rho = deck.real("film.density");
+  const auto seed = static_cast<std::uint64_t>(deck.integer("run.seed"));
+  const PerlinNoise volume_noise(seed, 0), density_noise(seed, 1);
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double* x = &s.position[3 * i];
+    s.half_volume[i] *= 1.0 + av * volume_noise(f * x[0], f * x[1], f * x[2]);
+    const double m = s.mass[i] > 0 ? s.mass[i] : rho * s.half_volume[i];
+    s.mass[i] = m * (1.0 + ad * density_noise(f * x[0], f * x[1], f * x[2]));
+  }
 }
 
 namespace {

@@ -13,7 +13,8 @@
 //   square_frame a square film in a square frame (Fig. 8)
 //   catenoid     a cylinder between two coaxial circular rims (Figs. 13, 17)
 //   half_bubble  a hemisphere standing on a plane (Fig. 7)
-// Every film starts at the rest half-thickness h0: V_i = h0 · (area per particle).
+// Every film starts at the rest half-thickness h0: V_i = h0 · (area per particle), then optionally
+// perturbed by Perlin noise (scene.perlin.*, apply_perlin_perturbation).
 #include <array>
 #include <memory>
 #include <vector>
@@ -45,5 +46,10 @@ struct FilmSceneParticles {
            double advected_height = 0.0);
 };
 FilmSceneParticles make_film_scene_particles(const Deck& deck);
+
+// Multiply V by 1 + A_V n_V(f x) and set m = ρV (1 + A_ρ n_ρ(f x)) with two independent Perlin
+// noises of the run seed (channels 0 and 1). No-op when both amplitudes are 0. Called by
+// make_film_scene_particles for every scene type (Fig. 8's frame; the bubble's uneven thickness).
+void apply_perlin_perturbation(const Deck& deck, FilmSceneParticles& s);
 
 }  // namespace tfsph

@@ -9,7 +9,6 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "geometry/analytic_surfaces.hpp"
-#include "geometry/perlin_noise.hpp"
 #include "geometry/vec3.hpp"
 
 namespace tfsph {
@@ -141,20 +140,6 @@ InterfaceModes interface_modes(const Deck& deck, const Frame& fr, const Vec& up,
 
 }  // namespace
 
-void apply_perlin_perturbation(const Deck& deck, FilmSceneParticles& s) {
-  const double av = deck.real("scene.perlin.volume_amplitude"), ad = deck.real("scene.perlin.density_amplitude");
-  if (av == 0.0 && ad == 0.0) return;
-  const double f = deck.real("scene.perlin.frequency"), rho = deck.real("film.density");
-  const auto seed = static_cast<std::uint64_t>(deck.integer("run.seed"));
-  const PerlinNoise volume_noise(seed, 0), density_noise(seed, 1);
-  for (size_t i = 0; i < s.size(); ++i) {
-    const double* x = &s.position[3 * i];
-    s.half_volume[i] *= 1.0 + av * volume_noise(f * x[0], f * x[1], f * x[2]);
-    const double m = s.mass[i] > 0 ? s.mass[i] : rho * s.half_volume[i];
-    s.mass[i] = m * (1.0 + ad * density_noise(f * x[0], f * x[1], f * x[2]));
-  }
-}
-
 void make_rim_disk(const Deck& deck, FilmSceneParticles& s) {
   const Frame fr = scene_frame(deck);
   const Vec c = deck.vector3("scene.center");
@@ -198,7 +183,6 @@ void make_rim_disk(const Deck& deck, FilmSceneParticles& s) {
   s.spacing = dx;
   s.closed = false;
   s.centre = c;
-  apply_perlin_perturbation(deck, s);
 }
 
 void make_square_frame(const Deck& deck, FilmSceneParticles& s) {
@@ -233,7 +217,6 @@ void make_square_frame(const Deck& deck, FilmSceneParticles& s) {
   s.spacing = dx;
   s.closed = false;
   s.centre = c;
-  apply_perlin_perturbation(deck, s);
 }
 
 void make_catenoid(const Deck& deck, FilmSceneParticles& s) {
@@ -272,7 +255,6 @@ void make_catenoid(const Deck& deck, FilmSceneParticles& s) {
   s.spacing = dx;
   s.closed = false;
   s.centre = c;
-  apply_perlin_perturbation(deck, s);
 }
 
 void make_half_bubble(const Deck& deck, FilmSceneParticles& s) {
@@ -299,7 +281,6 @@ void make_half_bubble(const Deck& deck, FilmSceneParticles& s) {
   s.spacing = std::sqrt(4 * kPi * R * R / static_cast<double>(n_sphere));
   s.closed = true;
   s.centre = c;
-  apply_perlin_perturbation(deck, s);
 }
 
 void make_hanging_hemisphere(const Deck& deck, FilmSceneParticles& s) {
@@ -328,7 +309,6 @@ void make_hanging_hemisphere(const Deck& deck, FilmSceneParticles& s) {
   s.spacing = std::sqrt(4 * kPi * R * R / static_cast<double>(n_sphere));
   s.closed = false;
   s.centre = c;
-  apply_perlin_perturbation(deck, s);
 }
 
 }  // namespace tfsph

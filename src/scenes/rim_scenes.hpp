@@ -29,7 +29,8 @@
 //                 sampled like half_bubble, hanging from a circular rim (solid 0) on its equator:
 //                 particles within Δx/2 below the equator and above it are rim particles. Open film
 //                 (no gas); the dripping scene (Fig. 14).
-// All scenes: optional Perlin-noise perturbation of V and m (scene.perlin.*), jitter of the fluid
+// All scenes: optional Perlin-noise perturbation of V and m (scene.perlin.*, applied for every
+// scene type by make_film_scene_particles), jitter of the fluid
 // particles (scene.jitter, lattice scenes), Δx = scene.spacing or from scene.film_particles.
 #include "config/deck.hpp"
 #include "scenes/film_scene.hpp"
@@ -41,9 +42,5 @@ void make_square_frame(const Deck& deck, FilmSceneParticles& s);
 void make_catenoid(const Deck& deck, FilmSceneParticles& s);
 void make_half_bubble(const Deck& deck, FilmSceneParticles& s);
 void make_hanging_hemisphere(const Deck& deck, FilmSceneParticles& s);
-
-// Multiply V by 1 + A_V n_V(f x) and set m = ρV (1 + A_ρ n_ρ(f x)) with two independent Perlin
-// noises of the run seed (channels 0 and 1). No-op when both amplitudes are 0.
-void apply_perlin_perturbation(const Deck& deck, FilmSceneParticles& s);
 
 }  // namespace tfsph

@@ -42,9 +42,11 @@ RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
 
 # The reduced rupture with a low rim limit (1.1× the mean h), so the rim sheds within 0.6 s at
-# 1200 particles (the deck's 1.25 fires from 0.54 s at 4000).
+# 1200 particles (the deck's 1.25 fires from 0.46 s at 4000). The deck's volume noise is off: its
+# thick patches (h up to ~1.2 h̄ at 1200 particles) pass a 1.1 limit anywhere on the bubble; the
+# mass noise stays (it leaves h even).
 RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.2",
-                         "-set", "transitions.max_thickness_ratio=1.1"]
+                         "-set", "transitions.max_thickness_ratio=1.1", "-set", "scene.perlin.volume_amplitude=0"]
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
             "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
             "-set", "checkpoint.time_interval=0", "-set", "film.reseeding.enabled=false"]  # reseeding adds mass
