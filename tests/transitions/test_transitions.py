@@ -43,10 +43,11 @@ RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
 
 # The reduced rupture with a low rim limit (1.1× the mean h), so the rim sheds within 0.6 s at
-# 1200 particles (the deck's 1.25 fires from 0.54 s at 4000); frames every 0.05 s, so one falls on
-# the puncture step.
+# 1200 particles (the deck's 1.25 fires from 0.46 s at 4000); frames every 0.05 s, so one falls on
+# the puncture step. The deck's volume noise is off: its thick patches (h up to ~1.2 h̄ at 1200
+# particles) pass a 1.1 limit anywhere on the bubble; the mass noise stays (it leaves h even).
 RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.05",
-                         "-set", "transitions.max_thickness_ratio=1.1"]
+                         "-set", "transitions.max_thickness_ratio=1.1", "-set", "scene.perlin.volume_amplitude=0"]
 PUNCTURE_TIME = 0.05  # transitions.puncture.time of input/bubble_rupture.yaml; a frame falls on it
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
             "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
