@@ -38,9 +38,9 @@
 // solid's centre line (the wire's axis, or on the plane): the clone stamp mirrors about that row,
 // and every rim particle with a fluid neighbour may reseed. With a band of several rim rows set
 // film.boundary.compensation = false (the band then fills the neighbourhoods itself) and keep
-// reseeding off, or inner rows would reseed too. NOT CHECKED: the solver cannot tell a band from
-// one row cheaply (outer rows also have fluid within H), so a scene with several rim rows
-// (e.g. scene.rim_rows > 1) must set these itself. Reseeding needs solids, checked on reading.
+// reseeding off, or inner rows would reseed too. The solver cannot tell a band from one row
+// cheaply (outer rows also have fluid within H), so the rim scenes refuse scene.rim_rows > 1 with
+// walls unless both are off (scenes/rim_scenes.cpp). Reseeding needs solids, checked on reading.
 #include <array>
 #include <cstdint>
 #include <string>

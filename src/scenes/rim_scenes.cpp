@@ -80,6 +80,22 @@ double planar_lattice(const Deck& deck, double dx, double extent, Inside inside,
   return dx * dy;
 }
 
+// scene.rim_rows, refused where the solver assumes one row: the clone-stamp compensation mirrors
+// about a single rim row and every rim particle with a fluid neighbour may reseed
+// (film/film_solver.hpp), so with walls a band of rows needs both off.
+long long rim_rows(const Deck& deck) {
+  const long long rows = deck.integer("scene.rim_rows");
+  if (rows > 1 && !solids_from_deck(deck).empty()) {
+    const char* on = deck.boolean("film.boundary.compensation") ? "film.boundary.compensation"
+                     : deck.boolean("film.reseeding.enabled")   ? "film.reseeding.enabled"
+                                                                 : nullptr;
+    if (on)
+      throw Error(deck.origin("scene.rim_rows") + ": scene.rim_rows = " + std::to_string(rows) + " with boundaries needs " +
+                  on + " = false (the compensation and the reseeding assume one rim row)");
+  }
+  return rows;
+}
+
 // The deck's `boundaries` entry k must be the solid the scene's rim particles are fixed to: its
 // type, centre, axis (either sign) and radius as the scene's geometry. No table: rims without
 // walls (fixed particles only), allowed.
@@ -169,7 +185,7 @@ void make_rim_disk(const Deck& deck, FilmSceneParticles& s) {
     s.add(x, fr.n, V, {0, 0, 0}, rim, m);
   };
   for (const auto& p : points) place(p[0], p[1], 0.0);
-  const auto rows = deck.integer("scene.rim_rows");
+  const auto rows = rim_rows(deck);
   for (long long k = 0; k < rows; ++k) {
     const double r = R + static_cast<double>(k) * kRowPitch * dx;
     const auto count = static_cast<long long>(std::llround(2 * kPi * r / dx));
@@ -199,7 +215,7 @@ void make_square_frame(const Deck& deck, FilmSceneParticles& s) {
   for (const auto& p : points) s.add(add(c, fr.e1, p[0], fr.e2, p[1]), fr.n, volume);
   // Rim squares of half-side a: each edge split into round(2a/Δx) segments, one particle at the
   // start of each, so the corners appear once.
-  const auto rows = deck.integer("scene.rim_rows");
+  const auto rows = rim_rows(deck);
   for (long long k = 0; k < rows; ++k) {
     const double a = 0.5 * L + static_cast<double>(k) * dx;
     const auto segments = static_cast<long long>(std::llround(2 * a / dx));
@@ -232,7 +248,7 @@ void make_catenoid(const Deck& deck, FilmSceneParticles& s) {
   const auto intervals = std::max<long long>(2, std::llround(d / (kRowPitch * dx)));
   const double pitch = d / static_cast<double>(intervals);
   const double volume = h0 * dx * pitch;
-  const auto rows = deck.integer("scene.rim_rows");
+  const auto rows = rim_rows(deck);
   const double jitter = deck.real("scene.jitter");
   const CounterRandom random(static_cast<std::uint64_t>(deck.integer("run.seed")));
   for (long long j = -(rows - 1); j <= intervals + rows - 1; ++j) {
@@ -268,7 +284,7 @@ void make_half_bubble(const Deck& deck, FilmSceneParticles& s) {
   const SurfacePoints sphere = sample_sphere_even(n_sphere, 1.0, origin);
   const double volume = h0 * 4 * kPi * R * R / static_cast<double>(n_sphere);
   const bool mirror = deck.boolean("scene.mirror_closure");
-  const double band = (static_cast<double>(deck.integer("scene.rim_rows")) - 0.5) * dx;
+  const double band = (static_cast<double>(rim_rows(deck)) - 0.5) * dx;
   for (size_t i = 0; i < sphere.size(); ++i) {
     const double* p = &sphere.position[3 * i];  // unit sphere, pole along z
     const Vec radial = add({0, 0, 0}, fr.e1, p[0], fr.e2, p[1], fr.n, p[2]);
@@ -296,7 +312,7 @@ void make_hanging_hemisphere(const Deck& deck, FilmSceneParticles& s) {
   const double origin[3] = {0, 0, 0};
   const SurfacePoints sphere = sample_sphere_even(n_sphere, 1.0, origin);
   const double volume = h0 * 4 * kPi * R * R / static_cast<double>(n_sphere);
-  const double band = (static_cast<double>(deck.integer("scene.rim_rows")) - 0.5) * dx;
+  const double band = (static_cast<double>(rim_rows(deck)) - 0.5) * dx;
   for (size_t i = 0; i < sphere.size(); ++i) {
     const double* p = &sphere.position[3 * i];  // unit sphere, pole along z
     const Vec radial = add({0, 0, 0}, fr.e1, p[0], fr.e2, p[1], fr.n, p[2]);

@@ -234,4 +234,26 @@ TEST(RimScenes, BoundariesMustMatchTheScene) {
   EXPECT_THROW(make_film_scene_particles(deck(rims.substr(0, rims.rfind("  -")))), Error);  // one rim missing
 }
 
+// The compensation and the reseeding assume one rim row (film/film_solver.hpp): a band of rows
+// with walls is refused unless both are off, and the message names scene.rim_rows.
+TEST(RimScenes, SeveralRimRowsWithWallsNeedCompensationAndReseedingOff) {
+  const std::string rims =
+      "scene: {type: catenoid, radius: 0.1, separation: 0.066, spacing: 0.005, rim_rows: 2}\n"
+      "boundaries:\n"
+      "  - {type: circular_rim, center: [0, 0, -0.033], axis: [0, 0, 1], radius: 0.1}\n"
+      "  - {type: circular_rim, center: [0, 0, 0.033], axis: [0, 0, 1], radius: 0.1}\n";
+  auto deck = [&](const std::vector<std::string>& overrides) {
+    return Deck::from_text("schema_version: 1\nrun: {end_time: 1.0}\n" + rims, "test.yaml", overrides);
+  };
+  try {
+    make_film_scene_particles(deck({}));
+    ADD_FAILURE() << "two rim rows with compensation on were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.rim_rows"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("film.boundary.compensation"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_film_scene_particles(deck({"film.boundary.compensation=false", "film.reseeding.enabled=true"})), Error);
+  EXPECT_NO_THROW(make_film_scene_particles(deck({"film.boundary.compensation=false"})));
+}
+
 }  // namespace
