@@ -45,10 +45,11 @@ END = 5.4
 def main():
     temporary = len(sys.argv) <= 1
     work = tempfile.mkdtemp(prefix="catenoid_run_") if temporary else sys.argv[1]
+    ranks = int(sys.argv[2]) if len(sys.argv) > 2 else 1
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "run")
     shutil.rmtree(out, ignore_errors=True)  # frames of an earlier run must not enter the check
-    code, stdout, stderr, seconds = run_tfsph.run(1, [
+    code, stdout, stderr, seconds = run_tfsph.run(ranks, [
         os.path.join(SOURCE, "input", "catenoid.yaml"),
         "-set", "scene.spacing=0.01", "-set", f"run.end_time={END}", "-set", "run.frame_interval=0.02",
         "-set", f"run.output_dir={out}", "-set", "checkpoint.time_interval=0"], timeout=300)
