@@ -14,29 +14,44 @@ namespace {
 // AVX2 blocks of four candidates (film_simd.hpp) for the loops below; each returns how many
 // candidates it took and adds their terms to `sum` in list order.
 
+// One block's lane terms of the divergence, A_j (u_j·ẽ1^j − u_i·ẽ1^i) W'(|r~|) (eqs. 15–17);
+// clears the lanes of `bits` whose tangents are degenerate (|r~| = 0 or r along n_j).
+TFSPH_AVX2 inline __m256d divergence_terms(const simd::Block& b, const double* velocity, __m256d area_j,
+                                           __m256d rt_len, const __m256d rt[3], const __m256d u[3], __m256d H,
+                                           __m256d slope, int& bits) {
+  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
+  __m256d e[3];
+  const __m256d len = simd::tangential(b.r, b.nj, e);  // unit_tangent(r, n_j)
+  const __m256d r_len = _mm256_sqrt_pd(simd::dot3(b.r, b.r));
+  bits &= _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
+  bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
+  if (!bits) return zero;
+  __m256d e1j[3], uj[3];
+  for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
+  simd::load3(velocity, b.j, uj);
+  const __m256d u_along = _mm256_sub_pd(simd::dot3(uj, e1j), _mm256_div_pd(simd::dot3(u, rt), rt_len));
+  return _mm256_mul_pd(_mm256_mul_pd(area_j, u_along), simd::spiky_derivative(rt_len, H, slope));
+}
+
+// One block's lane terms of the Laplacian, weight_j L_ij.
+TFSPH_AVX2 inline __m256d laplacian_terms(__m256d weight, __m256d rt_len, __m256d H, __m256d slope, __m256d floor) {
+  return _mm256_mul_pd(weight, simd::laplacian_weight(rt_len, H, slope, floor));
+}
+
 TFSPH_AVX2 size_t divergence_blocks(const double* x, const double* normal, const double* area, const double* velocity,
                                     std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
                                     const double* ui, double& sum) {
   const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
-  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
   const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
   size_t k = 0;
   for (; k + 4 <= list.size(); k += 4) {
     simd::Block b;
     if (!simd::film_block(x, normal, &list[k], c, b)) continue;
-    __m256d rt[3], e[3];
+    __m256d rt[3];
     const __m256d rt_len = simd::tangential(b.r, c.n, rt);
-    const __m256d len = simd::tangential(b.r, b.nj, e);  // unit_tangent(r, n_j)
-    const __m256d r_len = _mm256_sqrt_pd(simd::dot3(b.r, b.r));
-    int bits = b.bits & _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
-    bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
-    if (!bits) continue;
-    __m256d e1j[3], uj[3];
-    for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
-    simd::load3(velocity, b.j, uj);
-    const __m256d u_along = _mm256_sub_pd(simd::dot3(uj, e1j), _mm256_div_pd(simd::dot3(u, rt), rt_len));
-    const __m256d term = _mm256_mul_pd(_mm256_mul_pd(simd::gather(area, b.j), u_along), simd::spiky_derivative(rt_len, H, slope));
-    simd::add_lanes(sum, term, bits);
+    int bits = b.bits;
+    const __m256d term = divergence_terms(b, velocity, simd::gather(area, b.j), rt_len, rt, u, H, slope, bits);
+    if (bits) simd::add_lanes(sum, term, bits);
   }
   return k;
 }
@@ -55,8 +70,7 @@ TFSPH_AVX2 size_t laplacian_blocks(const double* x, const double* normal, const 
     const __m256d rt_len = simd::tangential(b.r, c.n, rt);
     __m256d weight = simd::gather(area, b.j);
     if (f) weight = _mm256_mul_pd(weight, _mm256_sub_pd(simd::gather(f, b.j), f_i));
-    const __m256d term = _mm256_mul_pd(weight, simd::laplacian_weight(rt_len, H, slope, floor));
-    simd::add_lanes(sum, term, b.bits);
+    simd::add_lanes(sum, laplacian_terms(weight, rt_len, H, slope, floor), b.bits);
   }
   return k;
 }
@@ -69,31 +83,20 @@ TFSPH_AVX2 size_t divergence_laplacian_blocks(const double* x, const double* nor
                                               const simd::Centre& c, const FilmKernels& kernel, const double* ui, double fi,
                                               double& divergence, double& laplacian) {
   const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
-  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
   const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), f_i = _mm256_set1_pd(fi);
   const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
   size_t k = 0;
   for (; k + 4 <= list.size(); k += 4) {
     simd::Block b;
     if (!simd::film_block(x, normal, &list[k], c, b)) continue;
-    __m256d rt[3], e[3];
+    __m256d rt[3];
     const __m256d rt_len = simd::tangential(b.r, c.n, rt);
     const __m256d area_j = simd::gather(area, b.j);
-    // Σ A_j (f_j − f_i) L_ij (laplacian_blocks).
     const __m256d weight = _mm256_mul_pd(area_j, _mm256_sub_pd(simd::gather(f, b.j), f_i));
-    simd::add_lanes(laplacian, _mm256_mul_pd(weight, simd::laplacian_weight(rt_len, H, slope, floor)), b.bits);
-    // Σ A_j (u_j·ẽ1^j − u_i·ẽ1^i) W' (divergence_blocks).
-    const __m256d len = simd::tangential(b.r, b.nj, e);
-    const __m256d r_len = _mm256_sqrt_pd(simd::dot3(b.r, b.r));
-    int bits = b.bits & _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
-    bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
-    if (!bits) continue;
-    __m256d e1j[3], uj[3];
-    for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
-    simd::load3(velocity, b.j, uj);
-    const __m256d u_along = _mm256_sub_pd(simd::dot3(uj, e1j), _mm256_div_pd(simd::dot3(u, rt), rt_len));
-    const __m256d term = _mm256_mul_pd(_mm256_mul_pd(area_j, u_along), simd::spiky_derivative(rt_len, H, slope));
-    simd::add_lanes(divergence, term, bits);
+    simd::add_lanes(laplacian, laplacian_terms(weight, rt_len, H, slope, floor), b.bits);
+    int bits = b.bits;
+    const __m256d term = divergence_terms(b, velocity, area_j, rt_len, rt, u, H, slope, bits);
+    if (bits) simd::add_lanes(divergence, term, bits);
   }
   return k;
 }
