@@ -98,6 +98,26 @@ void expect_same_bits(const char* name, size_t size, const std::function<void(do
   EXPECT_GT(nonzero, size / 2) << name;
 }
 
+// The force pass's input for a test film with the given lists.
+FilmForceInput force_input(const Film& f, const NeighborList& list) {
+  FilmForceInput in;
+  in.n_owned = f.n;
+  in.x = f.x.data();
+  in.normal = f.normal.data();
+  in.velocity = f.velocity.data();
+  in.half_volume = f.V.data();
+  in.mass = f.mass.data();
+  in.h = f.h.data();
+  in.pressure = f.pressure.data();
+  in.gamma = f.gamma.data();
+  in.vorticity = f.vorticity.data();
+  in.neighbors = &list;
+  in.rule = f.rule;
+  in.viscosity = 1e-3;
+  in.vorticity_confinement = 1.0;
+  return in;
+}
+
 TEST(FilmSimd, EveryPassGivesTheScalarBits) {
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar loops run";
   const Film f = make_film();
@@ -140,22 +160,7 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
   for (unsigned terms : {unsigned{kAllTangentialForces}, unsigned{kPressureForce}, unsigned{kMarangoniForce},
                          unsigned{kViscousForce}, unsigned{kVorticityForce}}) {
     expect_same_bits("forces", 3 * n, [&](double* out) {
-      FilmForceInput in;
-      in.n_owned = n;
-      in.x = f.x.data();
-      in.normal = f.normal.data();
-      in.velocity = f.velocity.data();
-      in.half_volume = f.V.data();
-      in.mass = f.mass.data();
-      in.h = f.h.data();
-      in.pressure = f.pressure.data();
-      in.gamma = f.gamma.data();
-      in.vorticity = f.vorticity.data();
-      in.neighbors = &f.list;
-      in.rule = f.rule;
-      in.viscosity = 1e-3;
-      in.vorticity_confinement = 1.0;
-      add_tangential_forces(in, terms, out);
+      add_tangential_forces(force_input(f, f.list), terms, out);
     });
   }
 }
@@ -188,22 +193,7 @@ std::vector<double> all_passes(const Film& f, const NeighborList& list) {
     diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, 1e-3, fields);
   });
   take(3 * n, [&](double* o) {
-    FilmForceInput in;
-    in.n_owned = n;
-    in.x = f.x.data();
-    in.normal = f.normal.data();
-    in.velocity = f.velocity.data();
-    in.half_volume = f.V.data();
-    in.mass = f.mass.data();
-    in.h = f.h.data();
-    in.pressure = f.pressure.data();
-    in.gamma = f.gamma.data();
-    in.vorticity = f.vorticity.data();
-    in.neighbors = &list;
-    in.rule = f.rule;
-    in.viscosity = 1e-3;
-    in.vorticity_confinement = 1.0;
-    add_tangential_forces(in, kAllTangentialForces, o);
+    add_tangential_forces(force_input(f, list), kAllTangentialForces, o);
   });
   return out;
 }
