@@ -231,7 +231,7 @@ std::vector<KeySpec> declare_schema() {
   });
 
   append(control({
-    real   ("parallel.skin",                "1", "0.25", "[0, 1]", "", "Verlet skin, as a fraction of the support radius"),
+    real   ("parallel.skin",                "1", "0.1", "[0, 1]", "", "Verlet skin, as a fraction of the support radius"),
     real   ("parallel.rebalance_threshold", "1", "1.2", ">= 1", "", "rebalance when the slowest rank's cost exceeds the mean by this factor"),
     integer("parallel.rebalance_check_interval", "50", ">= 1", "steps between load-balance checks"),
   }));

@@ -58,6 +58,7 @@ void Engine::rebuild(SpeciesState& st) {
   {
     ScopedEvent e("NeighbourSearch");
     st.neighbors = NeighborList{};  // free the old lists first: they are most of the memory
+    std::vector<double>().swap(st.reference_position);
     st.neighbors = build_neighbor_list(st.particles.field(st.position), st.particles.n_owned(), st.particles.ids(), width);
   }
   const double* x = st.particles.data(st.position);
@@ -151,19 +152,27 @@ void Engine::rebalance() {
   ScopedEvent event("Rebalance");
   // Positions and weights of all species' owned particles; the weight of a particle is
   // 1 + its neighbour count when lists exist (integers, so the cuts are exact).
-  std::vector<double> positions;
-  std::vector<std::uint64_t> weights;
-  for (auto& sp : species_) {
-    if (!sp) continue;
-    sp->particles.drop_ghosts();
-    const double* x = sp->particles.data(sp->position);
-    const bool lists_valid = sp->neighbors.n_particles() == sp->particles.n_owned();
-    for (size_t i = 0; i < sp->particles.n_owned(); ++i) {
-      positions.insert(positions.end(), x + 3 * i, x + 3 * i + 3);
-      weights.push_back(1 + (lists_valid ? sp->neighbors.of(i).size() : 0));
+  {
+    // Scoped: freed before the rebuild below, whose lists set the peak memory.
+    size_t n = 0;
+    for (auto& sp : species_)
+      if (sp) n += sp->particles.n_owned();
+    std::vector<double> positions;
+    std::vector<std::uint64_t> weights;
+    positions.reserve(3 * n);
+    weights.reserve(n);
+    for (auto& sp : species_) {
+      if (!sp) continue;
+      sp->particles.drop_ghosts();
+      const double* x = sp->particles.data(sp->position);
+      const bool lists_valid = sp->neighbors.n_particles() == sp->particles.n_owned();
+      for (size_t i = 0; i < sp->particles.n_owned(); ++i) {
+        positions.insert(positions.end(), x + 3 * i, x + 3 * i + 3);
+        weights.push_back(1 + (lists_valid ? sp->neighbors.of(i).size() : 0));
+      }
     }
+    decomposition_.build(positions, weights);
   }
-  decomposition_.build(positions, weights);
   ++statistics_.rebalances;
   for (auto& sp : species_)
     if (sp) rebuild(*sp);

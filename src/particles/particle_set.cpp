@@ -21,6 +21,12 @@ void ParticleSet::resize_owned(size_t n) {
   n_owned_ = n;
 }
 
+void ParticleSet::reserve(size_t n) {
+  for (int f = 0; f < registry_.size(); ++f)
+    data_[static_cast<size_t>(f)].reserve(n * static_cast<size_t>(registry_.spec(f).components));
+  id_.reserve(n);
+}
+
 size_t ParticleSet::add_owned(std::uint64_t id) {
   if (n_ghost() != 0) throw std::logic_error("add_owned with ghosts present");
   resize_owned(n_owned_ + 1);

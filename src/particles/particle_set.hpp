@@ -37,6 +37,9 @@ class ParticleSet {
 
   // Owned particles: drop ghosts, then resize (new particles are zero-initialised).
   void resize_owned(size_t n);
+  // Make room for n particles in every field (no copying growth when a scene adds its
+  // particles one at a time: the set-up peak memory).
+  void reserve(size_t n);
   // Append one owned particle (ghosts must have been dropped); returns its index.
   size_t add_owned(std::uint64_t id);
   // Ghosts: keep the owned particles and make room for n ghosts after them.

@@ -142,7 +142,9 @@ class FilmScenePhysics final : public Physics {
     ParticleSet& p = context.particles(Species::kFilm);
     const FilmFields& f = solver_.fields();
     const bool bubble = scene_.closed && solver_.params().closed_bubble;
-    for (size_t id = static_cast<size_t>(rank); id < scene_.size(); id += static_cast<size_t>(size)) {
+    const size_t first = static_cast<size_t>(rank), stride = static_cast<size_t>(size);
+    p.reserve(p.n_total() + (scene_.size() > first ? (scene_.size() - first + stride - 1) / stride : 0));
+    for (size_t id = first; id < scene_.size(); id += stride) {
       const size_t i = p.add_owned(id);
       for (int k = 0; k < 3; ++k) {
         p.data(f.position)[3 * i + k] = scene_.position[3 * id + k];
