@@ -76,6 +76,11 @@ void lattice(const Deck& deck, FilmSceneParticles& s, bool disk) {
 
 }  // namespace
 
+void FilmSceneParticles::release_particles() {
+  for (std::vector<double>* v : {&position, &normal, &velocity, &half_volume, &boundary, &mass, &h_adv})
+    std::vector<double>().swap(*v);
+}
+
 FilmSceneParticles make_film_scene_particles(const Deck& deck) {
   FilmSceneParticles s;
   const std::string type = deck.string("scene.type");
@@ -173,6 +178,7 @@ class FilmScenePhysics final : public Physics {
       p.data(f.mass)[i] = scene_.mass[id];
       p.data(f.h_adv)[i] = scene_.h_adv[id];
     }
+    scene_.release_particles();
   }
 
   void initialize(StepContext& context, bool restart) override {

@@ -40,6 +40,9 @@ struct FilmSceneParticles {
   bool closed = false;         // a closed surface: bubble index 0 when film.closed_bubble
   std::array<double, 3> centre{0, 0, 0};
   size_t size() const { return half_volume.size(); }
+  // Free the per-particle arrays once they are in the ParticleSet (about 100 B per particle held
+  // for the whole run otherwise); spacing, closed and centre stay.
+  void release_particles();
   // Append one particle (its id is its index).
   void add(const std::array<double, 3>& x, const std::array<double, 3>& n, double volume,
            const std::array<double, 3>& u = {0, 0, 0}, double rim = 0.0, double half_mass = 0.0,
