@@ -60,7 +60,7 @@ transitions:
   bulk_to_film: true
   # The nearest film particle is up to ~0.7 film spacings (3.5 mm) away horizontally, so the
   # merge radius is 2 bulk spacings (5 mm); the film's ghost layer reaches H_f(1 + s/2) − s H_b/2
-  # = 22 mm, so the query is complete.
+  # ≈ 21 mm (at parallel.skin 0.1), so the query is complete.
   merge_radius: 2.0         # bulk spacings
   merge_distance: 0.5       # bulk spacings (1.25 mm): a drop particle moves < 0.1 mm per step
 checkpoint:

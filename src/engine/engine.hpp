@@ -15,7 +15,7 @@
 namespace tfsph {
 
 struct EngineSettings {
-  double skin_fraction = 0.25;         // Verlet skin as a fraction of the support radius
+  double skin_fraction = 0.1;          // Verlet skin as a fraction of the support radius (parallel.skin's default)
   double rebalance_threshold = 1.2;    // rebalance when max rank cost / mean rank cost exceeds it
   std::uint64_t rebalance_check_interval = 50;  // steps between imbalance checks
 };

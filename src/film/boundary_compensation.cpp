@@ -15,7 +15,7 @@ void compute_compensated_height(size_t n_owned, const double* x, const double* n
     const double* xi = &x[3 * i];
     const double* ni = &normal[3 * i];
     const bool fluid = boundary[i] == 0.0;
-    // B: the nearest rim neighbour (list order is ascending id, so a tie keeps the lower id).
+    // B: the nearest rim neighbour (the accepted candidates, inside H, come in ascending id, so a tie keeps the lower id).
     bool has_rim = false;
     double beta[3] = {0.0, 0.0, 0.0}, best = 0.0, to_b[3] = {0.0, 0.0, 0.0};
     std::uint32_t b = 0;

@@ -94,7 +94,7 @@ void partition_active(NeighborList& list, const double* x, std::span<const std::
   for (size_t i = 0; i < n; ++i) {
     std::uint32_t* c = list.index.data() + list.offset[i];
     const size_t count = static_cast<size_t>(list.offset[i + 1] - list.offset[i]);
-    const size_t p = fresh ? count : list.active[i];
+    const size_t p = fresh ? count : std::min<size_t>(list.active[i], count);  // a list rebuilt in place
     const double* xi = &x[3 * i];
 #if TFSPH_PREFIX_AVX2
     const Check check = vector ? check_avx2(x, c, count, p, xi, r2) : check_scalar(x, c, 0, count, p, xi, r2, Check{});

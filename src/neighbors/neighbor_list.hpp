@@ -12,6 +12,7 @@
 // loop just the prefix, so it skips the candidates outside the support.
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace tfsph {
@@ -23,15 +24,21 @@ struct NeighborList {
   double active_radius2 = 0.0;        // square of the active radius (when `active` is filled)
 
   size_t n_particles() const { return offset.empty() ? 0 : offset.size() - 1; }
+  // All candidates of i: one ascending-id run, or for a partitioned list (active filled) the
+  // prefix inside the partition radius and the rest, each ascending.
   std::span<const std::uint32_t> of(size_t i) const {
     return {index.data() + offset[i], static_cast<size_t>(offset[i + 1] - offset[i])};
   }
   // The candidates of i a loop needs that accepts only j with |x_j − x_i|² < support² (computed
-  // as (dx dx + dy dy) + dz dz with d = x_j − x_i): the active prefix when it covers that
-  // support, else the whole list. Either way the accepted candidates come in ascending id.
+  // as (dx dx + dy dy) + dz dz with d = x_j − x_i): the active prefix of a partitioned list, or
+  // the whole list of an unpartitioned one; either way the accepted candidates come in ascending
+  // id. A partitioned list is two ascending runs (prefix, rest), so a support beyond the
+  // partition radius would sum out of id order: refused.
   std::span<const std::uint32_t> within(size_t i, double support) const {
-    if (!active.empty() && support * support <= active_radius2) return {index.data() + offset[i], active[i]};
-    return of(i);
+    if (active.empty()) return of(i);
+    if (!(support * support <= active_radius2))
+      throw std::logic_error("NeighborList::within: support beyond the radius the list is partitioned at");
+    return {index.data() + offset[i], active[i]};
   }
   size_t total() const { return index.size(); }
   size_t bytes() const {

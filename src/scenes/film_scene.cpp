@@ -1,6 +1,7 @@
 #include "scenes/film_scene.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -160,6 +161,9 @@ class FilmScenePhysics final : public Physics {
   double support_radius(Species) const override { return solver_.params().kernel_radius * scene_.spacing; }
 
   void create_particles(StepContext& context, int rank, int size) override {
+    // The scene's arrays are freed below, so a second call would silently create nothing.
+    if (particles_created_) throw std::logic_error("FilmScenePhysics::create_particles called twice");
+    particles_created_ = true;
     ParticleSet& p = context.particles(Species::kFilm);
     const FilmFields& f = solver_.fields();
     const bool bubble = scene_.closed && solver_.params().closed_bubble;
@@ -221,6 +225,7 @@ class FilmScenePhysics final : public Physics {
  private:
   FilmSolver solver_;
   FilmSceneParticles scene_;
+  bool particles_created_ = false;
   ColourTable colour_;
   PhysicsState restored_state_;
 };

@@ -4,6 +4,8 @@
 // a multiple of four.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -225,7 +227,7 @@ void expect_partitioned(const Film& f, const NeighborList& full, const NeighborL
     }
     outside += both.size() - p;
     EXPECT_EQ(part.within(i, f.rule.support).size(), p);
-    EXPECT_EQ(part.within(i, 1.01 * f.rule.support).size(), both.size());  // not covered: whole list
+    EXPECT_THROW(part.within(i, 1.01 * f.rule.support), std::logic_error);  // not covered: out of id order
   }
   EXPECT_EQ(bad, 0u);
   EXPECT_GT(outside, f.n);  // the skin holds candidates outside H, so the prefix is shorter
