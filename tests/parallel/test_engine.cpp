@@ -214,3 +214,60 @@ TEST(Engine, VerletSkinRebuildsOnlyWhenNeeded) {
   }
   EXPECT_EQ(engine.statistics().neighbor_builds, builds0 + 1);
 }
+
+// Moves that cross the support but stay inside half the skin: no rebuild, and every film list is
+// re-partitioned by the new distances (inside the support first, then the rest, each ascending
+// id) at any rank count.
+TEST(Engine, FilmPrefixFollowsUnevenMovesWithoutRebuild) {
+  EngineSettings settings;
+  settings.skin_fraction = 0.2;
+  Engine engine(MPI_COMM_WORLD, settings);
+  const double support = 0.05;
+  const std::uint64_t n = 8000;
+  engine.add_species(Species::kFilm, test_registry(), support);
+  fill_slab(engine, Species::kFilm, n);
+  engine.distribute();
+  const auto builds0 = engine.statistics().neighbor_builds;
+  ParticleSet& p = engine.particles(Species::kFilm);
+  const FieldId x = p.fields().require("position");
+  // Each particle moves by its own id-keyed offset, |d| <= 0.4 of the half skin.
+  const double step = 0.4 * 0.5 * settings.skin_fraction * support / std::sqrt(3.0);
+  CounterRandom random(99);
+  const auto moved = [&](std::uint64_t id) {
+    auto pos = position_of(Species::kFilm, id);
+    for (int k = 0; k < 3; ++k) pos[static_cast<size_t>(k)] += step * (2 * random.uniform(id, 0, RandomStream::kTest, 3 + k) - 1);
+    return pos;
+  };
+  for (size_t i = 0; i < p.n_owned(); ++i) {
+    const auto pos = moved(p.ids()[i]);
+    std::copy(pos.begin(), pos.end(), p.data(x) + 3 * i);
+  }
+  engine.positions_moved(Species::kFilm);
+  ASSERT_EQ(engine.statistics().neighbor_builds, builds0);
+  const NeighborList& list = engine.neighbors(Species::kFilm);
+  std::uint64_t crossed = 0;  // candidates whose side of the support changed with the move
+  for (size_t i = 0; i < p.n_owned(); i += 7) {
+    const std::uint64_t id = p.ids()[i];
+    const auto xi = moved(id);
+    const auto inside_now = [&](std::uint64_t j) {
+      const auto xj = moved(j);
+      const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+      return dx * dx + dy * dy + dz * dz < support * support;  // the film rule's own expression
+    };
+    std::vector<std::uint64_t> inside, outside;
+    const std::vector<std::uint64_t> before = brute_force_neighbors(Species::kFilm, id, n, support);
+    for (std::uint64_t j : brute_force_neighbors(Species::kFilm, id, n, engine.list_radius(Species::kFilm))) {
+      const bool now = inside_now(j);
+      (now ? inside : outside).push_back(j);
+      crossed += now != std::binary_search(before.begin(), before.end(), j);
+    }
+    std::vector<std::uint64_t> expected = inside, got;
+    expected.insert(expected.end(), outside.begin(), outside.end());
+    for (std::uint32_t j : list.of(i)) got.push_back(p.ids()[j]);
+    ASSERT_EQ(got, expected) << "particle id " << id;
+    ASSERT_EQ(list.within(i, support).size(), inside.size()) << "particle id " << id;
+  }
+  std::uint64_t all = 0;
+  MPI_Allreduce(&crossed, &all, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_GT(all, 0u) << "no candidate crossed the support: the test would not see a stale prefix";
+}
