@@ -164,6 +164,41 @@ bool unit_tangent(const double r[3], const double n[3], double e[3]) {
   return true;
 }
 
+// The scalar divergence terms of particle i over `list`, added to `sum` in list order (the list
+// tail after the vector blocks, or all of it). With `boundary`, rim neighbours take A_i.
+double divergence_scalar(size_t i, std::span<const std::uint32_t> list, const double* x, const double* normal,
+                         const double* velocity, const double* area, const FilmKernels& kernel,
+                         const FilmNeighborRule& rule, const double* boundary, double sum) {
+  const double* ui = &velocity[3 * i];
+  FilmPair pair;
+  for (std::uint32_t j : list) {
+    if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
+    // ∇_s W_ij = W'(r~) ẽ1^i with ẽ1^i = r~_ij/|r~_ij|, so ũ_ij·∇_s W_ij needs only the ẽ1
+    // coordinate of ũ_ij (eq. 17): (u_j·ẽ1^j − u_i·ẽ1^i) W'. The same value as
+    // nominal_velocity_difference(...)·spiky_gradient(...), without the ẽ2 axes.
+    double e1j[3];
+    if (!(pair.rt_len > 0.0) || !unit_tangent(pair.r, &normal[3 * j], e1j)) continue;
+    const double u_along = (vec3::dot(&velocity[3 * j], e1j) - vec3::dot(ui, pair.rt) / pair.rt_len);
+    const double area_j = (boundary && boundary[j] != 0.0) ? area[i] : area[j];
+    sum += area_j * u_along * kernel.spiky_derivative(pair.rt_len);
+  }
+  return sum;
+}
+
+// The scalar Laplacian terms A_j (f_j − f_i) L_ij of particle i over `list`, added to `sum` in
+// list order; neighbours with skip[j] != 0 are left out.
+double laplacian_scalar(size_t i, std::span<const std::uint32_t> list, const double* x, const double* normal,
+                        const double* area, const double* f, const FilmKernels& kernel, const FilmNeighborRule& rule,
+                        const double* skip, double sum) {
+  FilmPair pair;
+  for (std::uint32_t j : list) {
+    if (skip && skip[j] != 0.0) continue;
+    if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
+    sum += area[j] * (f[j] - f[i]) * kernel.laplacian_weight(pair.rt_len);
+  }
+  return sum;
+}
+
 }  // namespace
 
 void nominal_velocity_difference(const double* xi, const double* ni, const double* ui, const double* xj,
@@ -193,29 +228,16 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
   // The vector blocks know no rim substitution: with rims the scalar loop takes every candidate.
   [[maybe_unused]] const bool vector = simd::have_avx2() && boundary == nullptr;
   for (size_t i = 0; i < n_owned; ++i) {
-    const double* ui = &velocity[3 * i];
     double sum = 0.0;
-    FilmPair pair;
     std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
 #if TFSPH_FILM_SIMD
     if (vector) {
       simd::Centre c;
       simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
-      list = list.subspan(divergence_blocks(x, normal, area.data(), velocity, list, c, kernel, ui, sum));
+      list = list.subspan(divergence_blocks(x, normal, area.data(), velocity, list, c, kernel, &velocity[3 * i], sum));
     }
 #endif
-    for (std::uint32_t j : list) {
-      if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-      // ∇_s W_ij = W'(r~) ẽ1^i with ẽ1^i = r~_ij/|r~_ij|, so ũ_ij·∇_s W_ij needs only the ẽ1
-      // coordinate of ũ_ij (eq. 17): (u_j·ẽ1^j − u_i·ẽ1^i) W'. The same value as
-      // nominal_velocity_difference(...)·spiky_gradient(...), without the ẽ2 axes.
-      double e1j[3];
-      if (!(pair.rt_len > 0.0) || !unit_tangent(pair.r, &normal[3 * j], e1j)) continue;
-      const double u_along = (vec3::dot(&velocity[3 * j], e1j) - vec3::dot(ui, pair.rt) / pair.rt_len);
-      const double area_j = (boundary && boundary[j] != 0.0) ? area[i] : area[j];
-      sum += area_j * u_along * kernel.spiky_derivative(pair.rt_len);
-    }
-    divergence[i] = sum;
+    divergence[i] = divergence_scalar(i, list, x, normal, velocity, area.data(), kernel, rule, boundary, sum);
   }
 }
 
@@ -229,7 +251,6 @@ void surface_laplacian(size_t n_owned, const double* x, const double* normal, co
   [[maybe_unused]] const bool vector = simd::have_avx2() && skip == nullptr;
   for (size_t i = 0; i < n_owned; ++i) {
     double sum = 0.0;
-    FilmPair pair;
     if (skip && skip[i] != 0.0) {
       laplacian[i] = 0.0;
       continue;
@@ -242,12 +263,7 @@ void surface_laplacian(size_t n_owned, const double* x, const double* normal, co
       list = list.subspan(laplacian_blocks(x, normal, area.data(), f, list, c, kernel, f[i], sum));
     }
 #endif
-    for (std::uint32_t j : list) {
-      if (skip && skip[j] != 0.0) continue;
-      if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-      sum += area[j] * (f[j] - f[i]) * kernel.laplacian_weight(pair.rt_len);
-    }
-    laplacian[i] = sum;
+    laplacian[i] = laplacian_scalar(i, list, x, normal, area.data(), f, kernel, rule, skip, sum);
   }
 }
 
@@ -297,21 +313,9 @@ void surface_divergence_and_laplacian(size_t n_owned, const double* x, const dou
     simd::Centre c;
     simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
     list = list.subspan(divergence_laplacian_blocks(x, normal, area.data(), velocity, f, list, c, kernel, ui, f[i], div, lap));
-    // The tails as in the two scalar loops (without rims or skip mask).
-    FilmPair pair;
-    for (std::uint32_t j : list) {
-      if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-      double e1j[3];
-      if (!(pair.rt_len > 0.0) || !unit_tangent(pair.r, &normal[3 * j], e1j)) continue;
-      const double u_along = (vec3::dot(&velocity[3 * j], e1j) - vec3::dot(ui, pair.rt) / pair.rt_len);
-      div += area[j] * u_along * kernel.spiky_derivative(pair.rt_len);
-    }
-    for (std::uint32_t j : list) {
-      if (!film_pair(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j], pair)) continue;
-      lap += area[j] * (f[j] - f[i]) * kernel.laplacian_weight(pair.rt_len);
-    }
-    divergence[i] = div;
-    laplacian[i] = lap;
+    // The tails by the two scalar loops (without rims or skip mask).
+    divergence[i] = divergence_scalar(i, list, x, normal, velocity, area.data(), kernel, rule, nullptr, div);
+    laplacian[i] = laplacian_scalar(i, list, x, normal, area.data(), f, kernel, rule, nullptr, lap);
   }
 #endif
 }

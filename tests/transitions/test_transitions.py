@@ -98,22 +98,24 @@ def conservation(outdir, direction, what):
     return transfers
 
 
+
+def same_at_ranks(ref, args, what, ranks=(2, 3)):
+    """The final state at each rank count in `ranks` is bitwise that of the 1-rank leg `ref`."""
+    ref_digest = digest(final_checkpoint(ref))
+    for np in ranks:
+        other = leg(np, args, f"np{np}")
+        t.check(digest(final_checkpoint(other)) == ref_digest, f"{what} at {np} ranks bitwise equal to 1 rank")
+
 if scenario == "marangoni":
     ref = leg(1, MARANGONI, "np1")
     n = conservation(ref, "bulk_to_film", "marangoni")
     print(f"bulk -> film transfers: {n:.0f}; surfactant error {rows(ref)[-1]['transfer_surfactant_error_m2']} m²")
-    ref_digest = digest(final_checkpoint(ref))
-    for np in (2, 3):
-        other = leg(np, MARANGONI, f"np{np}")
-        t.check(digest(final_checkpoint(other)) == ref_digest, f"marangoni at {np} ranks bitwise equal to 1 rank")
+    same_at_ranks(ref, MARANGONI, "marangoni")
 elif scenario == "rupture":
     ref = leg(1, RUPTURE, "np1")
     n = conservation(ref, "film_to_bulk", "rupture")
     print(f"film -> bulk transfers: {n:.0f}")
-    ref_digest = digest(final_checkpoint(ref))
-    for np in (2, 3):
-        other = leg(np, RUPTURE, f"np{np}")
-        t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture at {np} ranks bitwise equal to 1 rank")
+    same_at_ranks(ref, RUPTURE, "rupture")
 elif scenario == "rupture_rim":
     def puncture_state(outdir):
         """(punctured count, bulk ids) right after the puncture: the first diagnostics row with a
@@ -160,10 +162,7 @@ elif scenario == "rupture_rim":
     t.check(punctured_off > 0 and n_off == punctured_off,
             "rupture_rim: with max_thickness_ratio = 0 only the punctured particles transfer",
             f"{n_off:.0f} transfers, {punctured_off} punctured")
-    ref_digest = digest(final_checkpoint(ref))
-    for np in (2, 3):
-        other = leg(np, RUPTURE_RIM, f"np{np}")
-        t.check(digest(final_checkpoint(other)) == ref_digest, f"rupture_rim at {np} ranks bitwise equal to 1 rank")
+    same_at_ranks(ref, RUPTURE_RIM, "rupture_rim")
 elif scenario == "dripping":
     ref = leg(1, DRIPPING, "np1")
     n = conservation(ref, "film_to_bulk", "dripping")
@@ -185,8 +184,7 @@ elif scenario == "dripping":
             "dripping: the transferred particles come from the film's bottom",
             f"bulk z in [{zb.min():.3f}, {zb.max():.3f}], film z in [{zf.min():.3f}, {zf.max():.3f}]")
     print(f"film -> bulk transfers: {n:.0f} of {film + bulk} particles")
-    other = leg(2, DRIPPING, "np2")
-    t.check(digest(final_checkpoint(other)) == digest(final_checkpoint(ref)), "dripping at 2 ranks bitwise equal to 1 rank")
+    same_at_ranks(ref, DRIPPING, "dripping", ranks=(2,))
 elif scenario == "restart":
     ref = leg(1, MARANGONI, "ref")
     ref_final = final_checkpoint(ref)
