@@ -441,8 +441,7 @@ void FilmSolver::run_preliminaries(StepContext& context, double time) {
   if (!rims) {
     // Without solids both in one neighbour loop (the same bits as the two calls below).
     ScopedEvent event("FilmDivergenceKappaH");
-    surface_divergence_and_laplacian(n, x, normal, V, h, ps.data(fields_.velocity), h, nl, rule, divergence, kappa_h);
-    for (size_t i = 0; i < n; ++i) kappa_h[i] *= 0.5;  // as compute_kappa_h
+    compute_divergence_and_kappa_h(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, kappa_h);
   } else {
     {
       ScopedEvent event("FilmDivergence");

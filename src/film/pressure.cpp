@@ -5,10 +5,24 @@
 
 namespace tfsph {
 
+namespace {
+// κ_h = ½ ∇²_s h from the sum Σ A_j (h_j − h_i) L_ij.
+void halve(size_t n_owned, double* kappa_h) {
+  for (size_t i = 0; i < n_owned; ++i) kappa_h[i] *= 0.5;
+}
+}  // namespace
+
 void compute_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
                      const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h, const double* skip) {
   surface_laplacian(n_owned, x, normal, half_volume, h, h, neighbors, rule, kappa_h, skip);
-  for (size_t i = 0; i < n_owned; ++i) kappa_h[i] *= 0.5;
+  halve(n_owned, kappa_h);
+}
+
+void compute_divergence_and_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                                    const double* h, const double* velocity, const NeighborList& neighbors,
+                                    const FilmNeighborRule& rule, double* divergence, double* kappa_h) {
+  surface_divergence_and_laplacian(n_owned, x, normal, half_volume, h, velocity, h, neighbors, rule, divergence, kappa_h);
+  halve(n_owned, kappa_h);
 }
 
 PressureCoefficients pressure_coefficients(const FilmParams& params) {

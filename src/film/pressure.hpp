@@ -33,6 +33,12 @@ void compute_kappa_h(size_t n_owned, const double* x, const double* normal, cons
                      const NeighborList& neighbors, const FilmNeighborRule& rule, double* kappa_h,
                      const double* skip = nullptr);
 
+// compute_kappa_h without solids, together with ∇_s·u (eqs. 15–17) in one neighbour loop
+// (surface_divergence_and_laplacian): both results bitwise as from the separate calls.
+void compute_divergence_and_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume,
+                                    const double* h, const double* velocity, const NeighborList& neighbors,
+                                    const FilmNeighborRule& rule, double* divergence, double* kappa_h);
+
 // Coefficients of eq. (20) in SI.
 struct PressureCoefficients {
   double height_stiffness = 0.0;     // α_h ρc² = α_h γ0/h0 [Pa]
