@@ -7,8 +7,8 @@
 // time (have_avx2()), so the binary still runs on CPUs without it.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 
+#include "core/cpu_features.hpp"
 #include "neighbors/neighbor_list.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -23,13 +23,9 @@ namespace tfsph::simd {
 
 #if TFSPH_FILM_SIMD
 
-// Whether the AVX2 loops run: the CPU has AVX2, TFSPH_FILM_SIMD=0 is not set in the environment
-// (benchmarks compare the two that way; results are the same), and no test turned them off.
+// Whether the AVX2 loops run: allowed (core/cpu_features.hpp) and no test turned them off.
 inline bool& avx2_enabled() {
-  static bool enabled = [] {
-    const char* env = std::getenv("TFSPH_FILM_SIMD");
-    return __builtin_cpu_supports("avx2") && !(env && env[0] == '0');
-  }();
+  static bool enabled = avx2_loops_allowed();
   return enabled;
 }
 inline bool have_avx2() { return avx2_enabled(); }

@@ -1,8 +1,9 @@
 #include "neighbors/active_prefix.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <vector>
+
+#include "core/cpu_features.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define TFSPH_PREFIX_AVX2 1
@@ -68,13 +69,6 @@ __attribute__((target("avx2"))) Check check_avx2(const double* x, const std::uin
   return check_scalar(x, c, k, count, p, xi, r2, r);
 }
 
-bool use_avx2() {
-  static const bool enabled = [] {
-    const char* env = std::getenv("TFSPH_FILM_SIMD");
-    return __builtin_cpu_supports("avx2") && !(env && env[0] == '0');
-  }();
-  return enabled;
-}
 #endif
 
 }  // namespace
@@ -87,7 +81,7 @@ void partition_active(NeighborList& list, const double* x, std::span<const std::
   list.active.resize(n);
   list.active_radius2 = r2;
 #if TFSPH_PREFIX_AVX2
-  const bool vector = use_avx2();
+  const bool vector = avx2_loops_allowed();
 #endif
   std::vector<char> in;
   std::vector<std::uint32_t> merged;
