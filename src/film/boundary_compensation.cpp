@@ -20,7 +20,7 @@ void compute_compensated_height(size_t n_owned, const double* x, const double* n
     double beta[3] = {0.0, 0.0, 0.0}, best = 0.0, to_b[3] = {0.0, 0.0, 0.0};
     std::uint32_t b = 0;
     if (fluid && options.mirror) {
-      for (std::uint32_t j : neighbors.of(i)) {
+      for (std::uint32_t j : neighbors.within(i, rule.support)) {
         if (boundary[j] == 0.0) continue;
         const double* xj = &x[3 * j];
         if (!is_film_neighbor(rule, xi, ni, xj, &normal[3 * j])) continue;
@@ -51,7 +51,7 @@ void compute_compensated_height(size_t n_owned, const double* x, const double* n
     const double beta_len = vec3::norm(beta);
     const double limit = -beta_len * (beta_len + options.secant_offset);
     double sum = half_volume[i] * self_weight;
-    for (std::uint32_t j : neighbors.of(i)) {
+    for (std::uint32_t j : neighbors.within(i, rule.support)) {
       const double* xj = &x[3 * j];
       if (fluid && !options.rim_neighbours && boundary[j] != 0.0) continue;
       if (!is_film_neighbor(rule, xi, ni, xj, &normal[3 * j])) continue;

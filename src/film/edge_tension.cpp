@@ -18,7 +18,7 @@ double offset_at(size_t i, const double* x, const double* normal, const double* 
   const double* ni = &normal[3 * i];
   double c = V[i] / h[i] * kernels::quintic2d(0.0, H);
   double m[3] = {0.0, 0.0, 0.0};
-  for (std::uint32_t j : nl.of(i)) {
+  for (std::uint32_t j : nl.within(i, rule.support)) {
     if (!is_film_neighbor(rule, xi, ni, &x[3 * j], &normal[3 * j])) continue;
     const double r[3] = {x[3 * j] - xi[0], x[3 * j + 1] - xi[1], x[3 * j + 2] - xi[2]};
     double t[3];

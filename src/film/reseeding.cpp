@@ -42,7 +42,7 @@ std::vector<ReseedChild> find_reseed_children(const ReseedInput& in) {
     bool found = false;
     size_t nearest = 0;
     double best = 0.0;
-    for (std::uint32_t j : in.neighbors->of(i)) {
+    for (std::uint32_t j : in.neighbors->within(i, in.rule.support)) {
       if (in.boundary[j] != 0.0) continue;
       const double* xj = &in.x[3 * j];
       if (!is_film_neighbor(in.rule, xi, ni, xj, &in.normal[3 * j])) continue;

@@ -66,7 +66,7 @@ void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, co
       continue;
     }
     int count = 0;
-    for (std::uint32_t j : neighbors.of(i)) {
+    for (std::uint32_t j : neighbors.within(i, rule.support)) {
       if (is_film_neighbor(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j]) && ++count >= min_neighbors) break;
     }
     if (count < min_neighbors) out[i] = 1;
