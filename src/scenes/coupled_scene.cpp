@@ -82,24 +82,16 @@ class CoupledPhysics final : public Physics {
     {
       ParticleSet& p = context.particles(kFilm);
       const FilmFields& f = film_.fields();
-      const bool bubble = scene_.closed && film_.params().closed_bubble;
-      for (size_t id = static_cast<size_t>(rank); id < scene_.size(); id += static_cast<size_t>(size)) {
-        const size_t i = p.add_owned(id);
-        for (int k = 0; k < 3; ++k) {
-          p.data(f.position)[3 * i + k] = scene_.position[3 * id + k];
-          p.data(f.normal)[3 * i + k] = scene_.normal[3 * id + k];
-          p.data(f.velocity)[3 * i + k] = scene_.velocity[3 * id + k];
+      const size_t first = p.n_owned();
+      add_film_scene_particles(scene_, f, scene_.closed && film_.params().closed_bubble, p, rank, size);
+      // Rim scenes carry their rim flags (fixed to a solid of `boundaries`); else the pinned band.
+      if (pinned_band_ > 0.0)
+        for (size_t i = first; i < p.n_owned(); ++i) {
+          const double* x = p.data(f.position) + 3 * i;
+          double d2 = 0.0;
+          for (int k = 0; k < 3; ++k) d2 += (x[k] - scene_.centre[k]) * (x[k] - scene_.centre[k]);
+          if (p.data(f.boundary)[i] == 0.0 && std::sqrt(d2) > radius_ - pinned_band_) p.data(f.boundary)[i] = 1.0;
         }
-        p.data(f.half_volume)[i] = scene_.half_volume[id];
-        p.data(f.bubble)[i] = bubble ? 0.0 : -1.0;
-        double d2 = 0.0;
-        for (int k = 0; k < 3; ++k) d2 += (scene_.position[3 * id + k] - scene_.centre[k]) * (scene_.position[3 * id + k] - scene_.centre[k]);
-        // Rim scenes carry their rim flags (fixed to a solid of `boundaries`); else the pinned band.
-        p.data(f.boundary)[i] = scene_.boundary[id] != 0.0 ? scene_.boundary[id]
-                                : pinned_band_ > 0.0 && std::sqrt(d2) > radius_ - pinned_band_ ? 1.0 : 0.0;
-        p.data(f.mass)[i] = scene_.mass[id];
-        p.data(f.h_adv)[i] = scene_.h_adv[id];
-      }
     }
     ParticleSet& p = context.particles(kBulk);
     const BulkFields& f = bulk_.fields();

@@ -80,6 +80,28 @@ void lattice(const Deck& deck, FilmSceneParticles& s, bool disk) {
 void FilmSceneParticles::release_particles() {
   for (std::vector<double>* v : {&position, &normal, &velocity, &half_volume, &boundary, &mass, &h_adv})
     std::vector<double>().swap(*v);
+  released = true;
+}
+
+void add_film_scene_particles(FilmSceneParticles& s, const FilmFields& f, bool bubble, ParticleSet& p, int rank,
+                              int size) {
+  if (s.released) throw std::logic_error("add_film_scene_particles: the scene's particles were added already");
+  const size_t first = static_cast<size_t>(rank), stride = static_cast<size_t>(size);
+  p.reserve(p.n_total() + (s.size() > first ? (s.size() - first + stride - 1) / stride : 0));
+  for (size_t id = first; id < s.size(); id += stride) {
+    const size_t i = p.add_owned(id);
+    for (int k = 0; k < 3; ++k) {
+      p.data(f.position)[3 * i + k] = s.position[3 * id + k];
+      p.data(f.normal)[3 * i + k] = s.normal[3 * id + k];
+      p.data(f.velocity)[3 * i + k] = s.velocity[3 * id + k];
+    }
+    p.data(f.half_volume)[i] = s.half_volume[id];
+    p.data(f.bubble)[i] = bubble ? 0.0 : -1.0;
+    p.data(f.boundary)[i] = s.boundary[id];
+    p.data(f.mass)[i] = s.mass[id];
+    p.data(f.h_adv)[i] = s.h_adv[id];
+  }
+  s.release_particles();
 }
 
 FilmSceneParticles make_film_scene_particles(const Deck& deck) {
@@ -161,28 +183,8 @@ class FilmScenePhysics final : public Physics {
   double support_radius(Species) const override { return solver_.params().kernel_radius * scene_.spacing; }
 
   void create_particles(StepContext& context, int rank, int size) override {
-    // The scene's arrays are freed below, so a second call would silently create nothing.
-    if (particles_created_) throw std::logic_error("FilmScenePhysics::create_particles called twice");
-    particles_created_ = true;
-    ParticleSet& p = context.particles(Species::kFilm);
-    const FilmFields& f = solver_.fields();
-    const bool bubble = scene_.closed && solver_.params().closed_bubble;
-    const size_t first = static_cast<size_t>(rank), stride = static_cast<size_t>(size);
-    p.reserve(p.n_total() + (scene_.size() > first ? (scene_.size() - first + stride - 1) / stride : 0));
-    for (size_t id = first; id < scene_.size(); id += stride) {
-      const size_t i = p.add_owned(id);
-      for (int k = 0; k < 3; ++k) {
-        p.data(f.position)[3 * i + k] = scene_.position[3 * id + k];
-        p.data(f.normal)[3 * i + k] = scene_.normal[3 * id + k];
-        p.data(f.velocity)[3 * i + k] = scene_.velocity[3 * id + k];
-      }
-      p.data(f.half_volume)[i] = scene_.half_volume[id];
-      p.data(f.bubble)[i] = bubble ? 0.0 : -1.0;
-      p.data(f.boundary)[i] = scene_.boundary[id];
-      p.data(f.mass)[i] = scene_.mass[id];
-      p.data(f.h_adv)[i] = scene_.h_adv[id];
-    }
-    scene_.release_particles();
+    add_film_scene_particles(scene_, solver_.fields(), scene_.closed && solver_.params().closed_bubble,
+                             context.particles(Species::kFilm), rank, size);
   }
 
   void initialize(StepContext& context, bool restart) override {
@@ -225,7 +227,6 @@ class FilmScenePhysics final : public Physics {
  private:
   FilmSolver solver_;
   FilmSceneParticles scene_;
-  bool particles_created_ = false;
   ColourTable colour_;
   PhysicsState restored_state_;
 };

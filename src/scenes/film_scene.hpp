@@ -21,6 +21,8 @@
 
 #include "config/deck.hpp"
 #include "engine/physics.hpp"
+#include "film/film_fields.hpp"
+#include "particles/particle_set.hpp"
 #include "io/interference_colour.hpp"
 
 namespace tfsph {
@@ -43,12 +45,19 @@ struct FilmSceneParticles {
   // Free the per-particle arrays once they are in the ParticleSet (about 100 B per particle held
   // for the whole run otherwise); spacing, closed and centre stay.
   void release_particles();
+  bool released = false;
   // Append one particle (its id is its index).
   void add(const std::array<double, 3>& x, const std::array<double, 3>& n, double volume,
            const std::array<double, 3>& u = {0, 0, 0}, double rim = 0.0, double half_mass = 0.0,
            double advected_height = 0.0);
 };
 FilmSceneParticles make_film_scene_particles(const Deck& deck);
+
+// Add the scene's particles with index ≡ rank (mod size) to the film set as owned particles (the
+// id is the index; bubble index 0 when `bubble`, else −1), then release the scene's arrays. A
+// second call on the same scene is a logic error (it would silently add nothing).
+void add_film_scene_particles(FilmSceneParticles& scene, const FilmFields& fields, bool bubble, ParticleSet& particles,
+                              int rank, int size);
 
 // Multiply V by 1 + A_V n_V(f x) and set m = ρV (1 + A_ρ n_ρ(f x)) with two independent Perlin
 // noises of the run seed (channels 0 and 1). No-op when both amplitudes are 0. Called by
