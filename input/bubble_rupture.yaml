@@ -2,10 +2,14 @@
 # γ0 = 1e-5 N/m, 2h0 = 500 nm) at rest, punctured at t = 0.05 s at its +x pole: the film particles
 # within 6 cm go to the bulk solver with an inward push, the gas pressure switches off
 # (FilmSolver::open_bubbles), and the hole's edge retracts; particles whose |2κ_c| exceeds κ0 or
-# that lose their film neighbours follow into the bulk. Taylor–Culick predicts an edge speed
+# that lose their film neighbours follow into the bulk, and so do the hole's edge particles at
+# random (transitions.edge_erosion_speed), so the torn film becomes bulk that its surface tension
+# draws into filaments and droplets. Taylor–Culick predicts an edge speed
 # √(2γ0/(ρ·2h0)) = 0.2 m/s (docs/validation/rupture.md; film.edge_tension adds the free-edge
-# pull the paper's model lacks; Perlin noise makes the film uneven). Measure: /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture
-#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml
+# pull the paper's model lacks; Perlin noise makes the film uneven). Measure:
+#   /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture --refit
+#   /usr/bin/python3 tools/rupture_structures.py out/bubble_rupture   (filaments and droplets)
+#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 1212 steps: 6.5 min at 1 rank, 11 min wall at 2 ranks on a shared 2-core machine)
 schema_version: 1
 run:
   end_time: 1.6             # s: the edge travels 0.3 m at the Taylor–Culick speed
@@ -15,7 +19,7 @@ run:
 scene:
   type: bubble
   radius: 0.5               # m
-  film_particles: 4000      # spacing 2.8 cm
+  film_particles: 10000     # spacing 1.8 cm (4000, 2.8 cm, before the edge erosion: docs/validation/rupture.md)
   # Uneven film (the authors' sphere scene uses Perlin noise too, docs/validation/rupture.md
   # "Thickness noise and filaments"): V × (1 + 0.3 n_V), m × (1 + 0.6 n_ρ), noise cells of 25 cm.
   # The mass noise makes the Taylor–Culick speed √(2γ/(ρh)) uneven without raising h (the rim
@@ -25,9 +29,10 @@ scene:
     density_amplitude: 0.6
     frequency: 4.0          # 1/m
   bulk:
-    # Bulk spacing: sets the bulk kernel radius 2.3 × 12 mm = 2.8 cm ≈ the film spacing, so the
-    # particles shed side by side along the rim see each other and cohere into droplets.
-    spacing: 0.012          # m
+    # Bulk spacing: sets the bulk kernel radius 2.3 × 12.7 mm = 2.9 cm ≈ 1.6 film spacings, so a
+    # torn patch of film particles, turned bulk side by side, sees itself as one sheet whose
+    # cohesion draws it into threads (at H_b ≈ 1 film spacing the shed particles barely interact).
+    spacing: 0.0127         # m
 film:
   density: 1000.0           # kg/m³
   viscosity: 1.0e-3         # Pa·s
@@ -50,10 +55,14 @@ film:
   edge_tension: true        # the free-edge pull 2γ (Taylor–Culick), not in the paper; false: the paper's model
 bulk:
   # ρ0 = 2m/Δx_b³ (docs/validation/bulk.md, the coupled decks' convention): a film particle
-  # carries 2m = 2ρh0·4πR²/N = 3.9e-7 kg, which fills one bulk lattice cell of 12 mm at 0.23 kg/m³.
-  # With 1000 kg/m³ the fragments' cohesion (∝ 1/(ρ0 ρ)) vanishes and they fly apart singly.
-  density: 0.23             # kg/m³
-  sound_speed: 1.0          # m/s: 5× the fastest flow (the fragments barely touch)
+  # carries 2m = 2ρh0·4πR²/N = 1.57e-7 kg, which fills one bulk lattice cell of 12.7 mm at
+  # 0.0767 kg/m³. With 1000 kg/m³ the fragments' cohesion (∝ 1/(ρ0 ρ)) vanishes and they fly apart singly.
+  density: 0.0767           # kg/m³
+  sound_speed: 1.0          # m/s: ≥ 1.5× the fastest flow (the eroded edge moves at ~0.5 m/s)
+  # A sheet of bulk one particle thick has a density deficit; with negative pressures kept
+  # (no clamp, like the authors' state equation (n/n0)^5 − 1 ≥ −1) it pulls itself into threads
+  # and drops; clamped, a torn patch only contracts as a whole (docs/validation/rupture.md).
+  clamp_negative_pressure: false
   viscosity: 1.0e-3         # Pa·s
   surface_tension: 1.0e-5   # N/m, the film's
   kernel_radius: 2.3
@@ -61,15 +70,22 @@ transitions:
   enabled: true
   film_to_bulk: true
   bulk_to_film: false       # the fragments must not fall back into the retracting film
-  # κ0: 10× the sphere's 2κ_c = 2/R = 4 1/m, i.e. a fold of radius 5 cm (1.8 spacings); the
+  # κ0: 10× the sphere's 2κ_c = 2/R = 4 1/m, i.e. a fold of radius 5 cm (2.8 spacings); the
   # undisturbed film never reaches it, the hole's curled edge does (docs/validation/rupture.md).
   curvature_threshold: 40.0 # 1/m
   min_neighbors: 2
   # The rim: with edge tension the edge gathers the film it sweeps into a thicker rim, h up to
   # 1.4–1.6× the film's mean h by 0.8–1 s, while the whole opened film also thickens as it contracts
   # (mean h 1.36 h0 at 1 s, 2.2 h0 at 1.5 s), so an absolute h limit (max_half_thickness) would take
-  # the whole film at once. 1.25× the mean: shedding starts at 0.54 s, 163 rim particles by 1.6 s.
+  # the whole film at once. 1.25× the mean (at 4000 particles without erosion: shedding from 0.54 s,
+  # 163 rim particles by 1.6 s).
   max_thickness_ratio: 1.25
+  # The torn film (a tfsph addition): a free-edge particle (the film.edge_tension detector) goes to
+  # the bulk at the rate v_e/ℓ, so the hole's edge is consumed at v_e on average, particle by
+  # particle at random times. 1 m/s (5 v_TC) opens the bubble within the run into a web of
+  # filaments and droplets; at v_TC = 0.2 m/s the bulk gathers into a ring of arcs around the hole
+  # (docs/validation/rupture.md, "The torn film"). 0: off.
+  edge_erosion_speed: 1.0   # m/s
   puncture:
     time: 0.05              # s
     center: [0.5, 0.0, 0.0] # m, the +x pole

@@ -8,7 +8,11 @@ row (--section) shows the slab |y| < width through the puncture axis from the si
 droplets are seen leaving the rim.
 
   /usr/bin/python3 tools/bulk_rupture_strip.py OUT --times 0.3,0.8,1.2,1.6 -o strip.png \
-      [--view 1,0,0] [--up 0,0,1] [--section 0.04]
+      [--view 1,0,0] [--up 0,0,1] [--section 0.04] [--structures]
+
+--structures colours the bulk particles by the cluster they belong to (tools/rupture_structures.py,
+linking 1.5 bulk spacings): filaments orange-red, droplets light blue, single particles grey; the
+panel title then gives the counts.
 """
 import argparse
 import glob
@@ -21,7 +25,11 @@ import numpy as np
 def load(path):
     with h5py.File(path, "r") as f:
         t = float(np.asarray(f.attrs["time"]).reshape(-1)[0])
-        film = {k: f["film"][k][()] for k in ("position", "colour", "area")} if "film" in f else None
+        # a frame after the whole film went to the bulk has no film group (or an empty one)
+        if "film" in f and "position" in f["film"]:
+            film = {k: f["film"][k][()] for k in ("position", "colour", "area")}
+        else:
+            film = {"position": np.zeros((0, 3)), "colour": np.zeros((0, 3)), "area": np.zeros(0)}
         bulk = f["bulk"]["position"][()] if "bulk" in f and "position" in f["bulk"] else np.zeros((0, 3))
     return t, film, bulk
 
@@ -35,6 +43,7 @@ def main():
     ap.add_argument("--up", default="0,0,1")
     ap.add_argument("--section", type=float, default=0.0, help="half-width of the side-view slab [m]; 0: none")
     ap.add_argument("--extent", type=float, default=0.6, help="half-width of each panel [m]")
+    ap.add_argument("--structures", action="store_true", help="colour bulk particles by filament / droplet / single")
     args = ap.parse_args()
     import matplotlib
     matplotlib.use("Agg")
@@ -53,7 +62,25 @@ def main():
     rows = 2 if args.section > 0 else 1
     fig, axes = plt.subplots(rows, len(picks), figsize=(3.2 * len(picks), 3.3 * rows), squeeze=False,
                              facecolor=(0.12, 0.12, 0.14))
-    centre = picks[0][1]["position"].mean(axis=0)
+    kinds = {}
+    if args.structures:
+        import sys
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import rupture_structures as rs
+        spacing = rs.deck_value(args.out, "scene.bulk.spacing", 0.0)
+        palette = {"filament": [1.0, 0.45, 0.2], "sheet": [0.6, 0.9, 0.4], "droplet": [0.55, 0.72, 0.95],
+                   "single": [0.6, 0.6, 0.6]}
+        for t, _, bulk in picks:
+            c = np.tile([0.55, 0.72, 0.95], (len(bulk), 1))
+            counts = {}
+            if len(bulk):
+                labels = rs.clusters(bulk, 1.5 * spacing)[0]
+                for lab, st in zip(np.unique(labels), rs.structures(bulk, 1.5 * spacing, spacing)):
+                    c[labels == lab] = palette[st["kind"]]
+                    counts[st["kind"]] = counts.get(st["kind"], 0) + 1
+            kinds[t] = (c, counts)
+    first = picks[0][1]["position"] if len(picks[0][1]["position"]) else picks[0][2]
+    centre = first.mean(axis=0)
     for col, (t, film, bulk) in enumerate(picks):
         for row in range(rows):
             ax = axes[row][col]
@@ -71,7 +98,8 @@ def main():
             # one depth-sorted list: film discs and bulk dots
             pts = np.vstack([xf, xb])
             kind = np.r_[np.zeros(len(xf)), np.ones(len(xb))]
-            cols = np.vstack([cf, np.tile([0.55, 0.72, 0.95], (len(xb), 1))]) if len(pts) else np.zeros((0, 3))
+            cb = kinds[t][0][sel_b] if args.structures else np.tile([0.55, 0.72, 0.95], (len(xb), 1))
+            cols = np.vstack([cf, cb]) if len(pts) else np.zeros((0, 3))
             sizes = np.r_[np.full(len(xf), 30.0 if row == 0 else 8.0), np.full(len(xb), 10.0)]
             order = np.argsort(pts @ depth_dir) if len(pts) else []
             ax.scatter(pts[order] @ e1, pts[order] @ e2, s=sizes[order], c=cols[order], linewidths=0,
@@ -83,6 +111,9 @@ def main():
             ax.set_yticks([])
             label = f"t = {t:.2f} s   film {len(film['position'])}, bulk {len(bulk)}" if row == 0 else \
                 f"side, slab |y| < {100 * args.section:.0f} cm"
+            if args.structures and row == (1 if rows == 2 else 0):
+                n = kinds[t][1]
+                label += f"\n{n.get('filament', 0)} filaments, {n.get('droplet', 0)} droplets"
             ax.set_title(label, color="w", fontsize=9)
     fig.tight_layout()
     fig.savefig(args.output, dpi=110, facecolor=fig.get_facecolor())

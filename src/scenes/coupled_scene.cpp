@@ -149,7 +149,7 @@ class CoupledPhysics final : public Physics {
     bulk_.advance(context, dt, time, step);
     const bool puncture_now = !punctured_ && params_.puncture.time >= 0.0 && time + dt >= params_.puncture.time;
     CoupledTotals before, after;
-    const TransitionCounts counts = run_transitions(context, film_, bulk_, params_, skin_, puncture_now, &before, &after);
+    const TransitionCounts counts = run_transitions(context, film_, bulk_, params_, skin_, puncture_now, &before, &after, dt, step);
     if (puncture_now) {
       film_.open_bubbles(context);
       punctured_ = true;

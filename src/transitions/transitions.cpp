@@ -8,6 +8,7 @@
 #include "config/deck.hpp"
 #include "core/error.hpp"
 #include "core/exact_sum.hpp"
+#include "film/edge_tension.hpp"
 #include "film/transport.hpp"
 #include "neighbors/cross_neighbors.hpp"
 
@@ -26,6 +27,9 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
   p.min_neighbors = static_cast<int>(deck.integer("transitions.min_neighbors"));
   p.max_half_thickness = deck.real("transitions.max_half_thickness");
   p.max_thickness_ratio = deck.real("transitions.max_thickness_ratio");
+  p.edge_erosion_speed = deck.real("transitions.edge_erosion_speed");
+  p.edge_threshold = deck.real("film.edge_threshold");
+  p.seed = static_cast<std::uint64_t>(deck.integer("run.seed"));
   p.merge_radius = deck.real("transitions.merge_radius");
   p.merge_distance = deck.real("transitions.merge_distance");
   p.puncture.time = deck.real("transitions.puncture.time");
@@ -70,6 +74,29 @@ void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, co
       if (is_film_neighbor(rule, &x[3 * i], &normal[3 * i], &x[3 * j], &normal[3 * j]) && ++count >= min_neighbors) break;
     }
     if (count < min_neighbors) out[i] = 1;
+  }
+}
+
+double edge_weight(double offset, double straight_edge_offset, double threshold) {
+  // The weight of the edge tension (film/edge_tension.cpp), so both see the same edge.
+  return threshold < 1.0 ? std::clamp((offset / straight_edge_offset - threshold) / (1.0 - threshold), 0.0, 1.0)
+                         : (offset >= straight_edge_offset ? 1.0 : 0.0);
+}
+
+void mark_edge_erosion(size_t n_owned, const std::uint64_t* ids, const double* offset, const double* half_volume,
+                       const double* h, const double* boundary, double straight_edge_offset, double threshold,
+                       double speed, double dt, std::uint64_t step, const CounterRandom& random,
+                       std::vector<char>& out) {
+  if (out.size() < n_owned) out.resize(n_owned, 0);
+  if (!(speed > 0.0) || !(dt > 0.0)) return;
+  for (size_t i = 0; i < n_owned; ++i) {
+    if (boundary[i] != 0.0) continue;
+    const double w = edge_weight(offset[i], straight_edge_offset, threshold);
+    if (w == 0.0) continue;
+    // A Poisson rate w v_e/ℓ: the edge row of width ℓ goes in ℓ/v_e on average.
+    const double width = std::sqrt(half_volume[i] / h[i]);
+    const double p = -std::expm1(-w * speed * dt / width);
+    if (random.uniform(ids[i], step, RandomStream::kTransition) < p) out[i] = 1;
   }
 }
 
@@ -183,7 +210,8 @@ struct NewBulk {
 }  // namespace
 
 TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSolver& bulk, const TransitionParams& params,
-                                 double skin_fraction, bool puncture_now, CoupledTotals* before, CoupledTotals* after) {
+                                 double skin_fraction, bool puncture_now, CoupledTotals* before, CoupledTotals* after,
+                                 double dt, std::uint64_t step) {
   const FilmFields& ff = film.fields();
   const BulkFields& bf = bulk.fields();
   ParticleSet& F = context.particles(kFilm);
@@ -216,6 +244,18 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
     mark_film_to_bulk(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.two_kappa_c), F.data(ff.boundary),
                       context.neighbors(kFilm), film.neighbor_rule(), params.curvature_threshold, params.min_neighbors,
                       leave, F.data(ff.h), std::isfinite(limit) ? limit : 0.0);
+    if (params.edge_erosion_speed > 0.0) {
+      if (!(dt > 0.0)) fail("transitions.edge_erosion_speed > 0 needs the step's dt (run_transitions called with dt <= 0)");
+      // The edge detector of film/edge_tension.hpp on the step's new positions, normals and h.
+      const FieldId reads[] = {ff.position, ff.normal, ff.half_volume, ff.h};
+      context.update_ghosts(kFilm, reads);
+      std::vector<double> offset(F.n_owned());
+      edge_offset(F.n_owned(), F.data(ff.position), F.data(ff.normal), F.data(ff.half_volume), F.data(ff.h),
+                  context.neighbors(kFilm), film.neighbor_rule(), offset.data());
+      mark_edge_erosion(F.n_owned(), F.ids().data(), offset.data(), F.data(ff.half_volume), F.data(ff.h),
+                        F.data(ff.boundary), straight_edge_offset(film.params().kernel_radius), params.edge_threshold,
+                        params.edge_erosion_speed, dt, step, CounterRandom(params.seed), leave);
+    }
   }
   if (puncture_now) {
     std::vector<char> punctured;

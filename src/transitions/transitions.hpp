@@ -21,6 +21,15 @@
 // height pass after the transfer recomputes it). The "approaching" test keeps a particle that has
 // just left the film from being merged back in the next step.
 //
+// Edge erosion (transitions.edge_erosion_speed v_e > 0; a tfsph addition, docs/validation/rupture.md):
+// an owned non-rim film particle with edge weight w_i > 0 (the free-edge detector of
+// film/edge_tension.hpp: offset e_i, w = clamp((e/e_edge − t)/(1 − t), 0, 1), t = film.edge_threshold)
+// goes to the bulk with probability 1 − exp(−w_i v_e Δt/ℓ_i), ℓ_i = √(V_i/h_i) its width, so a free
+// edge is consumed at v_e on average (a row of width ℓ in ℓ/v_e), particle by particle at random
+// times: the edge frays, and the film it leaves behind is bulk (the paper's Fig. 5, where the film
+// near the hole turns into 3D particles that the bulk solver draws into filaments). The draw is
+// CounterRandom(run.seed) keyed (id, step, kTransition), so the same on any rank count.
+//
 // Both directions keep mass and momentum exactly: 2m and m_b/2 are exact in binary floating point.
 // Decisions are gather-only functions of the state (neighbour lists in ascending id), so the set
 // of transfers does not depend on the rank count. Where it runs in the step: docs/architecture.md.
@@ -29,6 +38,7 @@
 #include <vector>
 
 #include "bulk/bulk_solver.hpp"
+#include "core/random.hpp"
 #include "engine/step_context.hpp"
 #include "film/film_solver.hpp"
 
@@ -50,6 +60,9 @@ struct TransitionParams {
   int min_neighbors = 2;             // film neighbours within H; fewer → bulk
   double max_half_thickness = 0.0;   // [m]; h above it → bulk (the authors' dripping mode); 0: off
   double max_thickness_ratio = 0.0;  // h above this × the film's mean h → bulk (a thickened rim); 0: off
+  double edge_erosion_speed = 0.0;   // v_e [m/s]: free-edge particles leave at rate w v_e/ℓ; 0: off
+  double edge_threshold = 0.5;       // t of the edge weight (film.edge_threshold), dimensionless
+  std::uint64_t seed = 0;            // run.seed (the erosion's random draws)
   double merge_radius = 2.0;         // bulk spacings
   double merge_distance = 0.5;       // bulk spacings
   Puncture puncture;
@@ -69,6 +82,17 @@ void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, co
                        const double* boundary, const NeighborList& neighbors, const FilmNeighborRule& rule,
                        double curvature_threshold, int min_neighbors, std::vector<char>& out,
                        const double* h = nullptr, double max_half_thickness = 0.0);
+
+// Edge weight of film/edge_tension.hpp: w = clamp((e/e_edge − t)/(1 − t), 0, 1) (t ≥ 1: a step at e_edge).
+double edge_weight(double offset, double straight_edge_offset, double threshold);
+
+// The edge-erosion draw: out[i] = 1 when u_i < 1 − exp(−w_i v_e Δt/ℓ_i), ℓ_i = √(V_i/h_i), w_i =
+// edge_weight(offset[i]), u_i = random.uniform(ids[i], step, kTransition); rim particles
+// (boundary != 0) and w_i = 0 never. Leaves out[i] as it is otherwise (it adds to other criteria).
+void mark_edge_erosion(size_t n_owned, const std::uint64_t* ids, const double* offset, const double* half_volume,
+                       const double* h, const double* boundary, double straight_edge_offset, double threshold,
+                       double speed, double dt, std::uint64_t step, const CounterRandom& random,
+                       std::vector<char>& out);
 
 // target[b] = local film index of the nearest film particle s (ties: lower id) in cross[b] that
 // passes the merge test of bulk particle b, or −1. cross: bulk → film candidates within the merge
@@ -101,9 +125,10 @@ CoupledTotals coupled_totals(StepContext& context, const FilmSolver& film, const
 // moved, both species are rebuilt (particles_changed) and the derived fields recomputed: the film's
 // h (FilmSolver::restore) and the bulk's ρ, p, n (BulkSolver::restore). `before`/`after`, when
 // given, receive the totals just before and just after the move (h of the transfer time), for the
-// conservation diagnostics.
+// conservation diagnostics. `dt` and `step` are the step's (the edge erosion's rate and random
+// key; a positive edge_erosion_speed with dt <= 0 is an error).
 TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSolver& bulk, const TransitionParams& params,
                                  double skin_fraction, bool puncture_now, CoupledTotals* before = nullptr,
-                                 CoupledTotals* after = nullptr);
+                                 CoupledTotals* after = nullptr, double dt = 0.0, std::uint64_t step = 0);
 
 }  // namespace tfsph

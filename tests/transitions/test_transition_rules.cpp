@@ -1,13 +1,17 @@
-// The transition rules as plain functions: film → bulk criteria (neighbours, curvature, thickness), the nearest merge target with
+// The transition rules as plain functions: film → bulk criteria (neighbours, curvature, thickness, edge erosion), the nearest merge target with
 // ties to the lower id and the approach test, the puncture, and exactness of 2m <-> m_b/2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "config/deck.hpp"
+#include "core/random.hpp"
+#include "film/edge_tension.hpp"
+#include "neighbors/cell_list.hpp"
 #include "core/error.hpp"
 #include "transitions/transitions.hpp"
 
@@ -145,6 +149,136 @@ TEST(TransitionRules, PunctureTakesTheRegionAndPushesInward) {
   EXPECT_DOUBLE_EQ(u[2], -2.0);
   EXPECT_DOUBLE_EQ(u[5], -2.0 * (1 - 0.15 / 0.2));
   EXPECT_EQ(u[8], 0.0);
+}
+
+// A flat square lattice (spacing dx) with free edges, or a closed sphere (Fibonacci points, even
+// spacing), with offsets e_i of the edge detector of film/edge_tension.hpp at H = 4 spacings.
+struct Sheet {
+  std::vector<double> x, n, V, h, b, e;
+  std::vector<std::uint64_t> ids;
+};
+Sheet finish(Sheet s, double H) {
+  const size_t N = s.V.size();
+  const NeighborList nl = build_neighbor_list(s.x, N, s.ids, H);
+  s.e.assign(N, 0.0);
+  edge_offset(N, s.x.data(), s.n.data(), s.V.data(), s.h.data(), nl, FilmNeighborRule{H, 0.2}, s.e.data());
+  return s;
+}
+Sheet lattice(int nx, int ny, double dx, double h0) {
+  Sheet s;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      s.x.insert(s.x.end(), {i * dx, j * dx, 0.0});
+      s.n.insert(s.n.end(), {0.0, 0.0, 1.0});
+      s.V.push_back(h0 * dx * dx);
+      s.h.push_back(h0);
+      s.b.push_back(0.0);
+      s.ids.push_back(1000 + s.ids.size());  // not 0..N−1: the draw is keyed by the id, not the index
+    }
+  return finish(s, 4.0 * dx);
+}
+Sheet sphere(int N, double R, double h0) {
+  Sheet s;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double dx = std::sqrt(4.0 * M_PI * R * R / N);
+  for (int k = 0; k < N; ++k) {
+    const double z = 1.0 - (2.0 * k + 1.0) / N, r = std::sqrt(1.0 - z * z), phi = golden * k;
+    const double u[3] = {r * std::cos(phi), r * std::sin(phi), z};
+    s.x.insert(s.x.end(), {R * u[0], R * u[1], R * u[2]});
+    s.n.insert(s.n.end(), {u[0], u[1], u[2]});
+    s.V.push_back(h0 * dx * dx);
+    s.h.push_back(h0);
+    s.b.push_back(0.0);
+    s.ids.push_back(k);
+  }
+  return finish(s, 4.0 * dx);
+}
+
+TEST(TransitionRules, EdgeErosionTakesTheFreeEdgeAtTheGivenSpeedAndNotAFilmAtRest) {
+  const double dx = 0.028, h0 = 250e-9, t_edge = 0.5, e_edge = straight_edge_offset(4.0);
+  const CounterRandom random(2021);
+  // (1) The weight is the edge tension's: 1 at the calibrated straight-edge offset, 0 at or
+  // below t·e_edge, linear between.
+  EXPECT_EQ(edge_weight(e_edge, e_edge, t_edge), 1.0);
+  EXPECT_EQ(edge_weight(0.5 * e_edge, e_edge, t_edge), 0.0);
+  EXPECT_DOUBLE_EQ(edge_weight(0.75 * e_edge, e_edge, t_edge), 0.5);
+  // (2) A closed bubble at rest has no edge: no particle leaves in 2000 steps at a rate that would
+  // take an edge row (w = 1) in 5 steps (v_e dt/ℓ = 0.2, p = 0.18 per step).
+  const Sheet ball = sphere(4000, 0.5, h0);
+  double e_max = 0.0;
+  for (double e : ball.e) e_max = std::max(e_max, e);
+  EXPECT_LT(e_max, t_edge * e_edge) << "the sphere's largest offset must be below the edge threshold";
+  const double ell = std::sqrt(ball.V[0] / ball.h[0]);
+  const double dt = 0.2 * ell / 0.2;  // v_e = 0.2 m/s
+  for (std::uint64_t step = 0; step < 2000; ++step) {
+    std::vector<char> out(ball.V.size(), 0);
+    mark_edge_erosion(ball.V.size(), ball.ids.data(), ball.e.data(), ball.V.data(), ball.h.data(), ball.b.data(), e_edge,
+                      t_edge, 0.2, dt, step, random, out);
+    ASSERT_EQ(std::count(out.begin(), out.end(), 1), 0) << "step " << step;
+  }
+  // (3) A flat sheet with free edges: only the outer row (w = 1 on a straight edge; the second
+  // row's offset is 0.024/0.118 = 0.2 e_edge < t) ever leaves, and it leaves at the rate v_e/ℓ.
+  const int nx = 40, ny = 20;
+  const Sheet sheet = lattice(nx, ny, dx, h0);
+  const size_t N = sheet.V.size();
+  std::vector<double> rim = sheet.b;
+  rim[static_cast<size_t>(0 * nx + 20)] = 1.0;  // a rim-pinned particle on the edge never leaves
+  const double v = 0.2, dts = 0.05 * dx / v;  // p = 1 − e^−0.05 = 0.0488 per step for w = 1
+  std::vector<long> left(N, 0);
+  const int steps = 400;
+  for (int step = 0; step < steps; ++step) {
+    std::vector<char> out(N, 0);
+    mark_edge_erosion(N, sheet.ids.data(), sheet.e.data(), sheet.V.data(), sheet.h.data(), rim.data(), e_edge, t_edge, v,
+                      dts, static_cast<std::uint64_t>(step), random, out);
+    for (size_t i = 0; i < N; ++i) left[i] += out[i];
+  }
+  long outer = 0, trials = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const size_t k = static_cast<size_t>(j * nx + i);
+      const bool edge_row = (j == 0 || j == ny - 1 || i == 0 || i == nx - 1);
+      const bool corner_zone = (i < 4 || i > nx - 5) && (j < 4 || j > ny - 5);
+      if (!edge_row && !corner_zone) EXPECT_EQ(left[k], 0) << i << "," << j;  // rows inside: w = 0
+      if (rim[k] != 0.0) EXPECT_EQ(left[k], 0);
+      // Count the straight parts of the y = 0 and y = ny−1 rows, w = 1 exactly there.
+      if ((j == 0 || j == ny - 1) && i >= 5 && i < nx - 5 && rim[k] == 0.0) {
+        ASSERT_NEAR(edge_weight(sheet.e[k], e_edge, t_edge), 1.0, 1e-12);
+        outer += left[k];
+        trials += steps;
+      }
+    }
+  // Binomial: p = 1 − e^−0.05 per trial, 59 particles × 400 steps; 5 standard deviations.
+  const double p = -std::expm1(-0.05), mean = p * trials, sd = std::sqrt(trials * p * (1 - p));
+  EXPECT_NEAR(static_cast<double>(outer), mean, 5.0 * sd) << trials << " trials";
+  // (4) The decision is a function of (id, step) only: reversing the particle order (another rank
+  // layout) marks the same ids.
+  std::vector<size_t> order(N);
+  for (size_t i = 0; i < N; ++i) order[i] = N - 1 - i;
+  auto permute = [&](const std::vector<double>& a) {
+    std::vector<double> r(N);
+    for (size_t i = 0; i < N; ++i) r[i] = a[order[i]];
+    return r;
+  };
+  std::vector<std::uint64_t> ids_r(N);
+  for (size_t i = 0; i < N; ++i) ids_r[i] = sheet.ids[order[i]];
+  const auto e_r = permute(sheet.e), V_r = permute(sheet.V), h_r = permute(sheet.h), b_r = permute(rim);
+  for (std::uint64_t step : {0u, 7u, 123u}) {
+    std::vector<char> a(N, 0), r(N, 0);
+    mark_edge_erosion(N, sheet.ids.data(), sheet.e.data(), sheet.V.data(), sheet.h.data(), rim.data(), e_edge, t_edge, v,
+                      dts, step, random, a);
+    mark_edge_erosion(N, ids_r.data(), e_r.data(), V_r.data(), h_r.data(), b_r.data(), e_edge, t_edge, v, dts, step,
+                      random, r);
+    for (size_t i = 0; i < N; ++i) EXPECT_EQ(r[i], a[order[i]]);
+  }
+  // (5) Off: v_e = 0 or dt = 0; and it only adds to the marks of other criteria.
+  std::vector<char> out(N, 1);
+  mark_edge_erosion(N, sheet.ids.data(), sheet.e.data(), sheet.V.data(), sheet.h.data(), rim.data(), e_edge, t_edge, 0.0,
+                    dts, 0, random, out);
+  EXPECT_EQ(std::count(out.begin(), out.end(), 1), static_cast<long>(N));
+  std::fill(out.begin(), out.end(), 0);
+  mark_edge_erosion(N, sheet.ids.data(), sheet.e.data(), sheet.V.data(), sheet.h.data(), rim.data(), e_edge, t_edge, v,
+                    0.0, 0, random, out);
+  EXPECT_EQ(std::count(out.begin(), out.end(), 1), 0);
 }
 
 TEST(TransitionRules, HalfAndWholeMassesAreExact) {

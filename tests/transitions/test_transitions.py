@@ -8,6 +8,10 @@
              particles beyond the punctured ones (counted at the puncture step) leave, from the
              hole's edge (picked by id), at 1, 2 and 3 ranks bitwise equal (the limit uses the
              film's mean h, an exact global sum); with the ratio 0 only the punctured leave;
+  rupture_erosion  the same with the edge erosion (transitions.edge_erosion_speed) firing: edge
+             particles leave after the punctured ones, from the hole (picked by id), at 1, 2 and 3
+             ranks bitwise equal (the draws are keyed by id and step); the closed bubble at rest
+             (no puncture) loses none;
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -40,7 +44,8 @@ MARANGONI = [os.path.join(SOURCE_DIR, "input", "marangoni_droplets.yaml"),
              "-set", "run.frame_interval=0.01", "-set", "checkpoint.time_interval=0"]
 RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "scene.film_particles=1200", "-set", "run.end_time=0.09", "-set", "run.frame_interval=0.03",
-           "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true"]
+           "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true",
+           "-set", "transitions.edge_erosion_speed=0"]  # the deck's erosion has its own scenario (rupture_erosion)
 
 # The reduced rupture with a low rim limit (1.1× the mean h), so the rim sheds within 0.6 s at
 # 1200 particles (the deck's 1.25 fires from 0.46 s at 4000); frames every 0.05 s, so one falls on
@@ -48,6 +53,10 @@ RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
 # particles) pass a 1.1 limit anywhere on the bubble; the mass noise stays (it leaves h even).
 RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.05",
                          "-set", "transitions.max_thickness_ratio=1.1", "-set", "scene.perlin.volume_amplitude=0"]
+# The reduced rupture with the edge erosion (transitions.edge_erosion_speed) as the only criterion
+# after the puncture (the rim criterion off), 0.3 s.
+RUPTURE_EROSION = RUPTURE + ["-set", "run.end_time=0.3", "-set", "run.frame_interval=0.05",
+                             "-set", "transitions.max_thickness_ratio=0", "-set", "transitions.edge_erosion_speed=0.5"]
 PUNCTURE_TIME = 0.05  # transitions.puncture.time of input/bubble_rupture.yaml; a frame falls on it
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
             "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
@@ -106,6 +115,22 @@ def same_at_ranks(ref, args, what, ranks=(2, 3)):
         other = leg(np, args, f"np{np}")
         t.check(digest(final_checkpoint(other)) == ref_digest, f"{what} at {np} ranks bitwise equal to 1 rank")
 
+def puncture_state(outdir):
+    """(punctured count, bulk ids) right after the puncture: the first diagnostics row with a
+    film -> bulk transfer must be the puncture step's (t = puncture time; frames fall on it)."""
+    r = [x for x in rows(outdir) if float(x["transfers_film_to_bulk"]) > 0]
+    t.check(len(r) > 0 and abs(float(r[0]["time_s"]) - PUNCTURE_TIME) < 1e-12,
+            f"{outdir}: the first transfers are the puncture's, at t = {PUNCTURE_TIME} s",
+            r[0]["time_s"] if r else "no transfers")
+    frame = None
+    for path in sorted(glob.glob(os.path.join(outdir, "frames", "frame_*.h5"))):
+        with h5py.File(path, "r") as f:
+            if abs(float(f.attrs["time"]) - PUNCTURE_TIME) < 1e-12:
+                frame = set(f["bulk/id"][:].tolist())
+    t.check(frame is not None, f"{outdir}: a frame at the puncture time")
+    return int(float(r[0]["transfers_film_to_bulk"])) if r else 0, frame or set()
+
+
 if scenario == "marangoni":
     ref = leg(1, MARANGONI, "np1")
     n = conservation(ref, "bulk_to_film", "marangoni")
@@ -117,21 +142,6 @@ elif scenario == "rupture":
     print(f"film -> bulk transfers: {n:.0f}")
     same_at_ranks(ref, RUPTURE, "rupture")
 elif scenario == "rupture_rim":
-    def puncture_state(outdir):
-        """(punctured count, bulk ids) right after the puncture: the first diagnostics row with a
-        film -> bulk transfer must be the puncture step's (t = puncture time; frames fall on it)."""
-        r = [x for x in rows(outdir) if float(x["transfers_film_to_bulk"]) > 0]
-        t.check(len(r) > 0 and abs(float(r[0]["time_s"]) - PUNCTURE_TIME) < 1e-12,
-                f"{outdir}: the first transfers are the puncture's, at t = {PUNCTURE_TIME} s",
-                r[0]["time_s"] if r else "no transfers")
-        frame = None
-        for path in sorted(glob.glob(os.path.join(outdir, "frames", "frame_*.h5"))):
-            with h5py.File(path, "r") as f:
-                if abs(float(f.attrs["time"]) - PUNCTURE_TIME) < 1e-12:
-                    frame = set(f["bulk/id"][:].tolist())
-        t.check(frame is not None, f"{outdir}: a frame at the puncture time")
-        return int(float(r[0]["transfers_film_to_bulk"])) if r else 0, frame or set()
-
     ref = leg(1, RUPTURE_RIM, "np1")
     n = conservation(ref, "film_to_bulk", "rupture_rim")
     punctured, ids_after_puncture = puncture_state(ref)
@@ -163,6 +173,34 @@ elif scenario == "rupture_rim":
             "rupture_rim: with max_thickness_ratio = 0 only the punctured particles transfer",
             f"{n_off:.0f} transfers, {punctured_off} punctured")
     same_at_ranks(ref, RUPTURE_RIM, "rupture_rim")
+elif scenario == "rupture_erosion":
+    ref = leg(1, RUPTURE_EROSION, "np1")
+    n = conservation(ref, "film_to_bulk", "rupture_erosion")
+    punctured, ids_after_puncture = puncture_state(ref)
+    t.check(n > punctured, f"rupture_erosion: edge particles leave after the {punctured} punctured ones",
+            f"{n:.0f} transfers")
+    import numpy  # noqa: E402
+    with h5py.File(final_checkpoint(ref), "r") as f:
+        xf, xb, ib = f["film/position"][:], f["bulk/position"][:], f["bulk/id"][:]
+    eroded = numpy.array([i not in ids_after_puncture for i in ib.tolist()])
+    t.check(int(eroded.sum()) == int(n) - punctured, "rupture_erosion: every later transfer is an eroded bulk particle",
+            f"{int(eroded.sum())} eroded, {int(n) - punctured} later transfers")
+
+    def angle(x):
+        return numpy.arccos(numpy.clip(x[:, 0] / numpy.linalg.norm(x, axis=1), -1, 1))
+    # Where they left: inside the hole, between the puncture and the film's edge now (the edge
+    # moved on after each left), none beyond it by more than 2 film spacings (Δx/R = 0.1 rad at
+    # 1200 particles): the criterion fires on the free edge only, not in the film.
+    edge = numpy.sort(angle(xf))[2]
+    ang_b = angle(xb[eroded])
+    t.check(numpy.all(ang_b < edge + 0.2), "rupture_erosion: the eroded particles come from the hole's edge",
+            f"edge {edge:.3f} rad, eroded at up to {ang_b.max():.3f} rad")
+    print(f"film -> bulk transfers: {n:.0f} ({punctured} punctured), edge at {edge:.3f} rad")
+    # Control: the closed bubble at rest (no puncture) has no free edge: nothing leaves.
+    rest = leg(1, RUPTURE_EROSION, "at_rest", ["-set", "transitions.puncture.time=-1"])
+    n_rest = float(rows(rest)[-1]["transfers_film_to_bulk"])
+    t.check(n_rest == 0, "rupture_erosion: a closed bubble at rest loses no particle", f"{n_rest:.0f} transfers")
+    same_at_ranks(ref, RUPTURE_EROSION, "rupture_erosion")
 elif scenario == "dripping":
     ref = leg(1, DRIPPING, "np1")
     n = conservation(ref, "film_to_bulk", "dripping")
