@@ -3,6 +3,7 @@
 #include <petscsys.h>
 
 #include <cstring>
+#include <malloc.h>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -84,6 +85,13 @@ int run_tfsph(const CommandLine& command_line) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // libsuperlu_dist (loaded with PETSc) turns off glibc's mmap for large blocks and heap trimming
+  // in its static initializer (mallopt(M_MMAP_MAX, 0), mallopt(M_TRIM_THRESHOLD, -1)), so every
+  // freed per-particle array (the scene copy, rebuild and step temporaries) stayed resident and
+  // the heap only grew: ~115 B per particle of peak memory. Restore glibc's defaults (blocks of
+  // 128 KiB and more are mapped and returned on free). Allocation only, results unchanged.
+  mallopt(M_MMAP_MAX, 65536);
+  mallopt(M_TRIM_THRESHOLD, 128 * 1024);
   CommandLine command_line;
   int exit_code = kExitOk;
   std::string usage_problem;

@@ -2,6 +2,9 @@
 
 #include <vector>
 
+#include "core/error.hpp"
+#include "particles/particle_set.hpp"
+
 namespace tfsph {
 
 namespace {
@@ -35,6 +38,19 @@ const std::vector<Entry>& film_field_table() {
       {&FilmFields::divergence, {"divergence", 1, kDerived, "1/s", "surface divergence of the tangential velocity"}},
       {&FilmFields::pressure, {"pressure", 1, kDerived, "Pa", "film pressure, eq. (20)"}},
       {&FilmFields::acceleration, {"acceleration", 3, 0u, "m/s²", "acceleration f/m of the current step"}},
+  };
+  return table;
+}
+
+// Output-only fields, computed from the state when a frame is written (FieldRegistry::
+// declare_computed): 40 bytes per particle that are not stored.
+struct ComputedEntry {
+  ComputedFieldId FilmFields::*member;
+  FieldSpec spec;
+};
+
+const std::vector<ComputedEntry>& film_computed_table() {
+  static const std::vector<ComputedEntry> table = {
       {&FilmFields::thickness_nm, {"thickness_nm", 1, kOutput, "nm", "film thickness 2 h_adv in nanometres"}},
       {&FilmFields::colour, {"colour", 3, kOutput, "1", "interference colour (sRGB)"}},
       {&FilmFields::area, {"area", 1, kOutput, "m²", "area V/h represented by the particle"}},
@@ -42,17 +58,39 @@ const std::vector<Entry>& film_field_table() {
   return table;
 }
 
+FieldCompute compute_thickness_nm(FieldId h_adv) {
+  return [h_adv](const ParticleSet& p, size_t first, size_t count, double* out) {
+    const double* a = p.data(h_adv) + first;
+    for (size_t i = 0; i < count; ++i) out[i] = 2.0 * a[i] * 1e9;
+  };
+}
+
+FieldCompute compute_area(FieldId half_volume, FieldId h) {
+  return [half_volume, h](const ParticleSet& p, size_t first, size_t count, double* out) {
+    const double* V = p.data(half_volume) + first;
+    const double* hh = p.data(h) + first;
+    for (size_t i = 0; i < count; ++i) out[i] = V[i] / hh[i];
+  };
+}
+
 }  // namespace
 
 FilmFields declare_film_fields(FieldRegistry& registry) {
   FilmFields fields;
   for (const Entry& e : film_field_table()) fields.*(e.member) = registry.declare(e.spec);
+  for (const ComputedEntry& e : film_computed_table()) fields.*(e.member) = registry.declare_computed(e.spec);
+  registry.set_compute(fields.thickness_nm, compute_thickness_nm(fields.h_adv));
+  registry.set_compute(fields.area, compute_area(fields.half_volume, fields.h));
   return fields;
 }
 
 FilmFields find_film_fields(const FieldRegistry& registry) {
   FilmFields fields;
   for (const Entry& e : film_field_table()) fields.*(e.member) = registry.require(e.spec.name);
+  for (const ComputedEntry& e : film_computed_table()) {
+    fields.*(e.member) = registry.find_computed(e.spec.name);
+    if ((fields.*(e.member)).index < 0) fail("no computed output field named '" + e.spec.name + "'");
+  }
   return fields;
 }
 

@@ -31,10 +31,11 @@ struct FilmFields {
   FieldId pressure = -1;     // p (1) Pa, eq. (20)
   // Scratch, no flags.
   FieldId acceleration = -1; // a = f/m (3) m/s²
-  // Output only (kOutput).
-  FieldId thickness_nm = -1; // 2ĥ·1e9 (1) nm
-  FieldId colour = -1;       // sRGB in [0, 1] (3), filled by io
-  FieldId area = -1;         // V/h (1) m²
+  // Output only (kOutput), computed while a frame is written: no per-particle storage.
+  ComputedFieldId thickness_nm; // 2ĥ·1e9 (1) nm
+  ComputedFieldId colour;       // sRGB in [0, 1] (3), from thickness_nm; its compute is attached by
+                                // the scene that owns the colour settings (attach_film_colour)
+  ComputedFieldId area;         // V/h (1) m²
 };
 
 // Declare the film fields in `registry` (idempotent: declaring twice returns the same ids).

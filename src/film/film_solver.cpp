@@ -797,18 +797,4 @@ FilmDiagnostics FilmSolver::diagnostics(StepContext& context) {
   return d;
 }
 
-void FilmSolver::fill_output_fields(StepContext& context) {
-  ParticleSet& ps = context.particles(kFilm);
-  const size_t n = ps.n_owned();
-  const double* V = ps.data(fields_.half_volume);
-  const double* h = ps.data(fields_.h);
-  const double* h_adv = ps.data(fields_.h_adv);
-  double* thickness = ps.data(fields_.thickness_nm);
-  double* area = ps.data(fields_.area);
-  for (size_t i = 0; i < n; ++i) {
-    thickness[i] = 2.0 * h_adv[i] * 1e9;
-    area[i] = V[i] / h[i];
-  }
-}
-
 }  // namespace tfsph

@@ -131,8 +131,6 @@ class FilmSolver {
 
   // Collective.
   FilmDiagnostics diagnostics(StepContext& context);
-  // Fill the output-only fields thickness_nm = 2ĥ·1e9, area = V/h (colour is io's; the frame writer adds owner_rank).
-  void fill_output_fields(StepContext& context);
 
   // Codimension transitions (transitions/): a punctured bubble is open. Removes every bubble (no
   // gas pressure from now on, particles' bubble = −1); remembered in save_state as

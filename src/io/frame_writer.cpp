@@ -26,6 +26,7 @@ const std::set<std::string> kReservedNames = {"id", "connectivity", "owner_rank"
 struct SpeciesPlan {
   const ParticleSet* set = nullptr;
   std::vector<FieldId> fields;  // geometry first
+  std::vector<ComputedFieldId> computed;  // written after the stored fields
   std::uint64_t local = 0, offset = 0, total = 0, max_local = 0;
 };
 
@@ -33,6 +34,15 @@ std::string join(const std::vector<std::string>& names) {
   std::string text;
   for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
   return text;
+}
+
+bool selected(const FrameSettings& settings, const std::string& field) {
+  return settings.fields.empty() || std::find(settings.fields.begin(), settings.fields.end(), field) != settings.fields.end();
+}
+
+void check_storable(const std::string& field, const std::string& species) {
+  if (kReservedNames.count(field) || !h5::valid_link_name(field))
+    fail("frame output: field name '" + field + "' of species " + species + " is reserved or not storable");
 }
 
 // Fields of `set` to write: the geometry field, then the selected kOutput fields in registry order.
@@ -47,11 +57,25 @@ std::vector<FieldId> select_fields(const ParticleSet& set, const FrameSettings& 
   for (FieldId f : registry.with(kOutput)) {
     if (f == geometry) continue;
     const std::string& field = registry.spec(f).name;
-    if (!settings.fields.empty() && std::find(settings.fields.begin(), settings.fields.end(), field) == settings.fields.end())
-      continue;
-    if (kReservedNames.count(field) || !h5::valid_link_name(field))
-      fail("frame output: field name '" + field + "' of species " + name + " is reserved or not storable");
+    if (!selected(settings, field)) continue;
+    check_storable(field, name);
     fields.push_back(f);
+  }
+  return fields;
+}
+
+// The selected computed output fields of `set`, in declaration order; each needs its compute.
+std::vector<ComputedFieldId> select_computed(const ParticleSet& set, const FrameSettings& settings) {
+  const std::string name = species_name(set.species());
+  std::vector<ComputedFieldId> fields;
+  const auto& computed = set.fields().computed();
+  for (size_t k = 0; k < computed.size(); ++k) {
+    const std::string& field = computed[k].spec.name;
+    if (!selected(settings, field)) continue;
+    check_storable(field, name);
+    if (!computed[k].compute)
+      fail("frame output: computed field '" + field + "' of species " + name + " has no compute function attached");
+    fields.push_back(ComputedFieldId{static_cast<int>(k)});
   }
   return fields;
 }
@@ -64,6 +88,7 @@ void check_selection(const std::vector<const ParticleSet*>& species, const Frame
     if (!seen.insert(set->species()).second)
       fail(std::string("frame output: species '") + species_name(set->species()) + "' passed twice");
     for (FieldId f : set->fields().with(kOutput)) valid.insert(set->fields().spec(f).name);
+    for (const auto& c : set->fields().computed()) valid.insert(c.spec.name);
     valid.insert(settings.geometry_field);
   }
   for (const auto& name : settings.fields)
@@ -168,7 +193,10 @@ FrameWriter::FrameWriter(std::string directory, FrameSettings settings)
 void FrameWriter::validate(MPI_Comm comm, const std::vector<const ParticleSet*>& species) const {
   run_collective(comm, [&] {
     check_selection(species, settings_);
-    for (const ParticleSet* set : species) (void)select_fields(*set, settings_);
+    for (const ParticleSet* set : species) {
+      (void)select_fields(*set, settings_);
+      (void)select_computed(*set, settings_);
+    }
   });
 }
 
@@ -266,7 +294,8 @@ void FrameWriter::write(MPI_Comm comm, int frame_index, double time, std::uint64
   run_collective(comm, [&] {
     if (frame_index < 0) fail("frame output: negative frame index " + std::to_string(frame_index));
     check_selection(species, settings_);
-    for (const ParticleSet* set : species) plans.push_back({set, select_fields(*set, settings_)});
+    for (const ParticleSet* set : species)
+      plans.push_back({set, select_fields(*set, settings_), select_computed(*set, settings_)});
   });
 
   const std::size_t n_species = plans.size();
@@ -337,6 +366,36 @@ void FrameWriter::write(MPI_Comm comm, int frame_index, double time, std::uint64
           }
           species_record.datasets.push_back({spec.name, spec.components, float_bytes});
         }
+        // Computed fields: no stored array; float32 frames compute them in chunks straight into
+        // the converted buffer, so a frame needs no more memory for them than for a stored field.
+        for (ComputedFieldId f : plan.computed) {
+          const ComputedField& field = plan.set->fields().computed(f);
+          const int components = field.spec.components == 1 ? 0 : field.spec.components;
+          const std::size_t c = static_cast<std::size_t>(field.spec.components);
+          if (single) {
+            std::vector<float> converted;
+            run_collective(comm, [&] {
+              converted.resize(plan.local * c);
+              constexpr std::size_t kChunk = 4096;
+              std::vector<double> chunk(std::min<std::size_t>(kChunk, plan.local) * c);
+              for (std::size_t first = 0; first < plan.local; first += kChunk) {
+                const std::size_t count = std::min(kChunk, plan.local - first);
+                field.compute(*plan.set, first, count, chunk.data());
+                std::transform(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(count * c),
+                               converted.begin() + static_cast<std::ptrdiff_t>(first * c), narrow_to_float);
+              }
+            });
+            write(field.spec.name, file_float, H5T_NATIVE_FLOAT, sizeof(float), converted.data(), components);
+          } else {
+            std::vector<double> values;
+            run_collective(comm, [&] {
+              values.resize(plan.local * c);
+              if (plan.local > 0) field.compute(*plan.set, 0, plan.local, values.data());
+            });
+            write(field.spec.name, file_float, H5T_NATIVE_DOUBLE, sizeof(double), values.data(), components);
+          }
+          species_record.datasets.push_back({field.spec.name, field.spec.components, float_bytes});
+        }
         write("id", H5T_STD_U64LE, H5T_NATIVE_UINT64, sizeof(std::uint64_t), plan.set->ids().data(), 0);
         species_record.datasets.push_back({"id", 1, 8});
         std::vector<std::int64_t> connectivity;
@@ -370,6 +429,12 @@ void FrameWriter::write(MPI_Comm comm, int frame_index, double time, std::uint64
           h5::write_attribute(ctx, group.get(), "count", plan.total);
           for (FieldId f : plan.fields) {
             const FieldSpec& spec = plan.set->fields().spec(f);
+            h5::Handle dataset = ctx.own(H5Dopen2(group.get(), spec.name.c_str(), H5P_DEFAULT), "open dataset");
+            h5::write_attribute(ctx, dataset.get(), "unit", spec.unit);
+            h5::write_attribute(ctx, dataset.get(), "description", spec.description);
+          }
+          for (ComputedFieldId f : plan.computed) {
+            const FieldSpec& spec = plan.set->fields().computed(f).spec;
             h5::Handle dataset = ctx.own(H5Dopen2(group.get(), spec.name.c_str(), H5P_DEFAULT), "open dataset");
             h5::write_attribute(ctx, dataset.get(), "unit", spec.unit);
             h5::write_attribute(ctx, dataset.get(), "description", spec.description);

@@ -26,7 +26,7 @@ enum class OutputPrecision { kFloat32, kFloat64 };
 
 struct FrameSettings {
   OutputPrecision precision = OutputPrecision::kFloat32;
-  // kOutput fields to write; empty = all. Names apply to every species that has the field; a
+  // kOutput fields to write (stored, or computed on output: FieldRegistry::declare_computed); empty = all. Names apply to every species that has the field; a
   // name no species declares for output is an Error listing the valid names.
   std::vector<std::string> fields;
   std::string geometry_field = "position";  // always written

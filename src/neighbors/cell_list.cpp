@@ -27,10 +27,11 @@ NeighborList build_neighbor_list(std::span<const double> positions, size_t n_own
   // Count, then fill: the index array is allocated once at its exact size (the lists are most
   // of a particle's memory, so no growth by doubling and no per-particle temporaries).
   list.offset.assign(n_owned + 1, 0);
+  std::uint64_t total = 0;
   for (size_t i = 0; i < n_owned; ++i) {
-    std::uint64_t count = 0;
-    grid.for_each_near(&positions[3 * i], [&](std::uint32_t j) { count += inside(i, j); });
-    list.offset[i + 1] = list.offset[i] + count;
+    grid.for_each_near(&positions[3 * i], [&](std::uint32_t j) { total += inside(i, j); });
+    check_neighbor_total(total, n_owned, "neighbour search");
+    list.offset[i + 1] = static_cast<std::uint32_t>(total);
   }
   list.index.resize(list.offset[n_owned]);
   for (size_t i = 0; i < n_owned; ++i) {

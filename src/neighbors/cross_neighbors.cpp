@@ -32,7 +32,8 @@ NeighborList build_cross_neighbor_list(std::span<const double> positions_a, size
     });
     std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) { return ids_b[a] < ids_b[b]; });
     list.index.insert(list.index.end(), found.begin(), found.end());
-    list.offset[i + 1] = list.index.size();
+    check_neighbor_total(list.index.size(), n_owned_a, "cross-species neighbour search");
+    list.offset[i + 1] = static_cast<std::uint32_t>(list.index.size());
   }
   return list;
 }

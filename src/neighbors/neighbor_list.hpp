@@ -13,12 +13,24 @@
 #include <cstdint>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace tfsph {
 
+// Offsets are 32-bit (4 bytes per particle less): a rank's lists may hold at most
+// kMaxNeighborEntries candidates in all; the builders refuse more (check_neighbor_total).
+inline constexpr std::uint64_t kMaxNeighborEntries = 0xffffffffULL;
+
+// Throws std::length_error naming `what` when `total` candidates do not fit 32-bit offsets.
+inline void check_neighbor_total(std::uint64_t total, size_t n_owned, const char* what) {
+  if (total > kMaxNeighborEntries)
+    throw std::length_error(std::string(what) + ": the lists of this rank's " + std::to_string(n_owned) +
+                            " particles hold more than 2^32 - 1 candidates; run on more ranks");
+}
+
 struct NeighborList {
-  std::vector<std::uint64_t> offset;  // size n_owned + 1
+  std::vector<std::uint32_t> offset;  // size n_owned + 1
   std::vector<std::uint32_t> index;   // local particle indices
   std::vector<std::uint32_t> active;  // empty, or per owned particle the length of its active prefix
   double active_radius2 = 0.0;        // square of the active radius (when `active` is filled)
@@ -42,7 +54,7 @@ struct NeighborList {
   }
   size_t total() const { return index.size(); }
   size_t bytes() const {
-    return offset.capacity() * sizeof(std::uint64_t) + index.capacity() * sizeof(std::uint32_t) +
+    return offset.capacity() * sizeof(std::uint32_t) + index.capacity() * sizeof(std::uint32_t) +
            active.capacity() * sizeof(std::uint32_t);
   }
 };

@@ -2,11 +2,15 @@
 // The one declaration of a species' particle fields. Every consumer (ghost exchange, migration,
 // checkpoint, frame output, diagnostics) iterates this registry, so a new field is one line in
 // the module that owns it.
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace tfsph {
+
+class ParticleSet;
 
 enum FieldFlags : unsigned {
   kGhosted = 1u << 0,       // may be brought up to date on ghosts (forward exchange)
@@ -29,6 +33,20 @@ struct FieldSpec {
 
 using FieldId = int;
 
+// An output field computed from the stored fields while a frame is written: it has no
+// per-particle storage (the memory per particle), so it is not a FieldId and ParticleSet has no
+// array for it. compute(set, first, count, out) fills out[0, count × components) for the owned
+// particles first .. first + count − 1.
+struct ComputedFieldId {
+  int index = -1;
+  bool operator==(const ComputedFieldId&) const = default;
+};
+using FieldCompute = std::function<void(const ParticleSet&, std::size_t first, std::size_t count, double* out)>;
+struct ComputedField {
+  FieldSpec spec;  // flags exactly kOutput
+  FieldCompute compute;
+};
+
 class FieldRegistry {
  public:
   // Declare a field. Declaring the same name twice with the same shape returns the same id;
@@ -41,8 +59,20 @@ class FieldRegistry {
   std::vector<FieldId> with(unsigned flags) const;
   const std::vector<FieldSpec>& specs() const { return specs_; }
 
+  // Computed output fields (see ComputedField); their names share the namespace of the stored
+  // fields. Declaring the same name twice with the same shape returns the same id (a non-empty
+  // compute replaces the old one); flags other than kOutput, or a stored field of that name, is a
+  // programming error (std::logic_error). The compute may be attached later (set_compute), e.g.
+  // by a physics that owns the colour settings; the frame writer refuses a field without one.
+  ComputedFieldId declare_computed(const FieldSpec& spec, FieldCompute compute = {});
+  void set_compute(ComputedFieldId id, FieldCompute compute);
+  ComputedFieldId find_computed(const std::string& name) const;  // index -1 when absent
+  const ComputedField& computed(ComputedFieldId id) const { return computed_.at(static_cast<size_t>(id.index)); }
+  const std::vector<ComputedField>& computed() const { return computed_; }
+
  private:
   std::vector<FieldSpec> specs_;
+  std::vector<ComputedField> computed_;
 };
 
 }  // namespace tfsph

@@ -71,8 +71,12 @@ class CoupledPhysics final : public Physics {
 
   bool uses_species(Species) const override { return true; }
   void declare_fields(Species s, FieldRegistry& registry) override {
-    if (s == kFilm) film_.declare_fields(registry);
-    else bulk_.declare_fields(registry);
+    if (s == kFilm) {
+      film_.declare_fields(registry);
+      attach_film_colour(registry, colour_);
+    } else {
+      bulk_.declare_fields(registry);
+    }
   }
   double support_radius(Species s) const override {
     return s == kFilm ? film_.params().kernel_radius * scene_.spacing : bulk_.params().kernel_radius * bulk_spacing_;
@@ -166,13 +170,7 @@ class CoupledPhysics final : public Physics {
     }
   }
 
-  void prepare_output(StepContext& context) override {
-    film_.fill_output_fields(context);
-    ParticleSet& p = context.particles(kFilm);
-    const FilmFields& f = film_.fields();
-    colour_.lookup(std::span<const double>(p.data(f.thickness_nm), p.n_owned()),
-                   std::span<double>(p.data(f.colour), 3 * p.n_owned()));
-  }
+  // The film's thickness_nm, colour and area are computed by the frame writer (computed output fields).
 
   std::vector<std::string> diagnostic_columns() const override {
     std::vector<std::string> c = film_.diagnostic_columns();

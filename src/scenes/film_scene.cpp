@@ -1,5 +1,7 @@
 #include "scenes/film_scene.hpp"
 
+#include <malloc.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -179,7 +181,10 @@ class FilmScenePhysics final : public Physics {
       : solver_(deck), scene_(make_film_scene_particles(deck)), colour_(colour_settings_from_deck(deck)) {}
 
   bool uses_species(Species s) const override { return s == Species::kFilm; }
-  void declare_fields(Species, FieldRegistry& registry) override { solver_.declare_fields(registry); }
+  void declare_fields(Species, FieldRegistry& registry) override {
+    solver_.declare_fields(registry);
+    attach_film_colour(registry, colour_);
+  }
   double support_radius(Species) const override { return solver_.params().kernel_radius * scene_.spacing; }
 
   void create_particles(StepContext& context, int rank, int size) override {
@@ -196,6 +201,10 @@ class FilmScenePhysics final : public Physics {
     options.spacing = scene_.spacing;
     if (scene_.closed && solver_.params().closed_bubble) options.bubbles.push_back(BubbleInfo{scene_.centre});
     solver_.setup(context, options);
+    // The set-up's small temporaries (e.g. the vortex seeding's id map, ~40 B per particle of
+    // heap nodes) sit below later allocations and stay resident: give their pages back now, so
+    // the steps' temporaries do not stack on them (the peak memory per particle).
+    malloc_trim(0);
   }
 
   double stable_dt(StepContext& context) override { return solver_.stable_dt(context); }
@@ -203,13 +212,7 @@ class FilmScenePhysics final : public Physics {
     solver_.advance(context, dt, time, step);
   }
 
-  void prepare_output(StepContext& context) override {
-    solver_.fill_output_fields(context);
-    ParticleSet& p = context.particles(Species::kFilm);
-    const FilmFields& f = solver_.fields();
-    colour_.lookup(std::span<const double>(p.data(f.thickness_nm), p.n_owned()),
-                   std::span<double>(p.data(f.colour), 3 * p.n_owned()));
-  }
+  // thickness_nm, colour and area are computed by the frame writer (computed output fields).
 
   std::vector<std::string> diagnostic_columns() const override { return solver_.diagnostic_columns(); }
   std::vector<double> diagnostics(StepContext& context) override {
@@ -242,6 +245,21 @@ ColourSettings colour_settings_from_deck(const Deck& deck) {
   s.incidence_deg = deck.real("output.colour.incidence_angle");
   validate_colour_settings(s);
   return s;
+}
+
+void attach_film_colour(FieldRegistry& registry, const ColourTable& table) {
+  const FieldId h_adv = registry.require("h_adv");
+  const ComputedFieldId colour = registry.find_computed("colour");
+  if (colour.index < 0) fail("attach_film_colour: the registry has no computed field 'colour'");
+  registry.set_compute(colour, [h_adv, &table](const ParticleSet& p, size_t first, size_t count, double* out) {
+    const double* a = p.data(h_adv) + first;
+    for (size_t i = 0; i < count; ++i) {
+      const std::array<double, 3> c = table.lookup(2.0 * a[i] * 1e9);  // thickness_nm, as its compute
+      out[3 * i] = c[0];
+      out[3 * i + 1] = c[1];
+      out[3 * i + 2] = c[2];
+    }
+  });
 }
 
 std::unique_ptr<Physics> make_film_scene(const Deck& deck) { return std::make_unique<FilmScenePhysics>(deck); }

@@ -32,6 +32,11 @@ std::unique_ptr<Physics> make_film_scene(const Deck& deck);
 // The output.colour.* keys as the interference-colour settings (io/interference_colour.hpp).
 ColourSettings colour_settings_from_deck(const Deck& deck);
 
+// Attach the compute of the film's computed output field `colour` (the interference colour of
+// the thickness 2ĥ, film/film_fields.hpp) to a registry holding the film fields. `table` must
+// outlive every particle set made from the registry (the physics that owns it).
+void attach_film_colour(FieldRegistry& registry, const ColourTable& table);
+
 // The initial particles of a film scene on every rank (the same list everywhere, in id order).
 struct FilmSceneParticles {
   std::vector<double> position, normal, velocity, half_volume;  // 3, 3, 3, 1 per particle

@@ -239,7 +239,10 @@ TEST(FilmFieldsAndParams, FieldsHaveTheContractFlags) {
   EXPECT_TRUE(registry.spec(f.pressure).has(kGhosted | kOutput));
   EXPECT_FALSE(registry.spec(f.pressure).has(kCheckpointed));
   EXPECT_EQ(registry.spec(f.acceleration).flags, 0u);
-  EXPECT_EQ(registry.spec(f.thickness_nm).flags, static_cast<unsigned>(kOutput));
+  // Output-only fields are computed when a frame is written: no stored array.
+  EXPECT_EQ(registry.computed(f.thickness_nm).spec.flags, static_cast<unsigned>(kOutput));
+  EXPECT_EQ(registry.find("colour"), -1);
+  EXPECT_EQ(registry.computed(f.colour).spec.components, 3);
   const FilmFields again = declare_film_fields(registry);
   EXPECT_EQ(again.colour, f.colour);
   EXPECT_EQ(find_film_fields(registry).pressure, f.pressure);

@@ -206,6 +206,97 @@ TEST(FrameWriter, UnknownFieldListsValidNames) {
   MPI_Barrier(MPI_COMM_WORLD);
 }
 
+// Computed output fields (FieldRegistry::declare_computed) have no stored array; the writer
+// computes them for the owned particles in chunks of 4096, so 9001 particles cross chunk
+// boundaries on every rank count. Values: float32 = the computed double rounded once, float64
+// bit-exact; the same attributes as a stored field; a field without a compute is refused.
+TEST(FrameWriter, ComputedFieldsAreComputedOnOutput) {
+  constexpr std::uint64_t kCount = 9001;
+  FieldRegistry registry;
+  const FieldId position = registry.declare({"position", 3, kStateField, "m", "particle position"});
+  const FieldId h = registry.declare({"half_thickness", 1, kStateField, "m", "half thickness"});
+  const ComputedFieldId thickness = registry.declare_computed(
+      {"thickness_nm", 1, kOutput, "nm", "2 h in nm"}, [h](const ParticleSet& p, size_t first, size_t count, double* out) {
+        for (size_t i = 0; i < count; ++i) out[i] = 2.0 * p.data(h)[first + i] * 1e9;
+      });
+  registry.declare_computed({"id_pair", 2, kOutput, "1", "id and -id"},
+                            [](const ParticleSet& p, size_t first, size_t count, double* out) {
+                              for (size_t i = 0; i < count; ++i) {
+                                out[2 * i] = static_cast<double>(p.ids()[first + i]);
+                                out[2 * i + 1] = -static_cast<double>(p.ids()[first + i]);
+                              }
+                            });
+  EXPECT_EQ(registry.size(), 2) << "computed fields are not stored fields";
+  EXPECT_EQ(registry.find("thickness_nm"), -1);
+  EXPECT_EQ(registry.find_computed("thickness_nm"), thickness);
+  EXPECT_THROW(registry.declare({"thickness_nm", 1, kOutput, "nm", ""}), std::logic_error);
+  EXPECT_THROW(registry.declare_computed({"position", 3, kOutput, "m", ""}), std::logic_error);
+  EXPECT_THROW(registry.declare_computed({"x2", 1, kOutput | kGhosted, "m", ""}), std::logic_error);
+
+  const int rank = rank_of(MPI_COMM_WORLD), size = size_of(MPI_COMM_WORLD);
+  ParticleSet set(Species::kFilm, registry);
+  std::vector<std::uint64_t> mine;
+  for (std::uint64_t k = static_cast<std::uint64_t>(rank); k < kCount; k += static_cast<std::uint64_t>(size)) mine.push_back(k);
+  set.resize_owned(mine.size());
+  auto half_thickness = [](std::uint64_t id) { return 1e-7 * (1.0 + std::sin(0.37 * static_cast<double>(id))) / 3.0; };
+  for (size_t i = 0; i < mine.size(); ++i) {
+    set.ids()[i] = mine[i];
+    set.data(h)[i] = half_thickness(mine[i]);
+    for (int k = 0; k < 3; ++k) set.data(position)[3 * i + static_cast<size_t>(k)] = static_cast<double>(mine[i] + k);
+  }
+  EXPECT_EQ(set.bytes(), mine.size() * (3 + 1 + 1) * sizeof(double)) << "no storage for computed fields";
+  set.resize_ghosts(3);  // ghosts must not be computed or written
+
+  for (const char* precision : {"float32", "float64"}) {
+    const std::string dir = test::scratch_directory(MPI_COMM_WORLD, std::string("frames_computed_") + precision);
+    FrameSettings settings;
+    settings.precision = parse_output_precision(precision);
+    FrameWriter(dir, settings).write(MPI_COMM_WORLD, 0, 0.0, 0, {&set});
+    if (rank == 0) {
+      hid_t file = H5Fopen((dir + "/frame_000000.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      ASSERT_GE(file, 0);
+      auto ids = read_dataset(file, "film/id");
+      auto t = read_dataset(file, "film/thickness_nm");
+      auto pair = read_dataset(file, "film/id_pair");
+      ASSERT_TRUE(ids && t && pair);
+      EXPECT_EQ(t->shape, (std::vector<std::uint64_t>{kCount}));
+      EXPECT_EQ(pair->shape, (std::vector<std::uint64_t>{kCount, 2}));
+      EXPECT_EQ(t->type_size, std::string(precision) == "float32" ? 4u : 8u);
+      int mismatches = 0;
+      for (std::uint64_t i = 0; i < kCount; ++i) {
+        const std::uint64_t id = ids->integers[i];
+        double want = 2.0 * half_thickness(id) * 1e9;
+        if (std::string(precision) == "float32") want = static_cast<double>(static_cast<float>(want));
+        if (!test::same_bits(t->values[i], want)) ++mismatches;
+        if (pair->values[2 * i] != static_cast<double>(id) || pair->values[2 * i + 1] != -static_cast<double>(id)) ++mismatches;
+      }
+      EXPECT_EQ(mismatches, 0);
+      hid_t dataset = H5Dopen2(file, "film/thickness_nm", H5P_DEFAULT);
+      EXPECT_GT(H5Aexists(dataset, "unit"), 0);
+      EXPECT_GT(H5Aexists(dataset, "description"), 0);
+      H5Dclose(dataset);
+      H5Fclose(file);
+      const std::string xmf = read_text(dir + "/frames.xmf");
+      EXPECT_NE(xmf.find("<Attribute Name=\"thickness_nm\""), std::string::npos);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+
+  // A computed field whose compute was never attached: refused on every rank, nothing written.
+  FieldRegistry missing = registry;
+  missing.declare_computed({"colour", 3, kOutput, "1", "interference colour"});
+  ParticleSet without(Species::kFilm, missing);
+  const std::string dir = test::scratch_directory(MPI_COMM_WORLD, "frames_computed_missing");
+  FrameWriter writer(dir, FrameSettings{});
+  test::expect_error_everywhere(
+      MPI_COMM_WORLD, [&] { writer.write(MPI_COMM_WORLD, 0, 0.0, 0, {&without}); },
+      "computed field 'colour' of species film has no compute function attached");
+  if (rank == 0) {
+    EXPECT_TRUE(fs::is_empty(dir));
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
 // A restarted run makes a new FrameWriter: frames.xmf must still list the earlier frames, and
 // drop frames of the abandoned run beyond the restart point.
 TEST(FrameWriter, SeriesSurvivesRestart) {

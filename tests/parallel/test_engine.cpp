@@ -8,6 +8,8 @@
 #include <iterator>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <type_traits>
 
 #include "core/random.hpp"
 #include "engine/engine.hpp"
@@ -270,4 +272,17 @@ TEST(Engine, FilmPrefixFollowsUnevenMovesWithoutRebuild) {
   std::uint64_t all = 0;
   MPI_Allreduce(&crossed, &all, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_GT(all, 0u) << "no candidate crossed the support: the test would not see a stale prefix";
+}
+
+// The list offsets are 32-bit (memory per particle): a rank's lists may hold up to 2^32 − 1
+// candidates, and the builders refuse more with an error that says what to do.
+TEST(NeighborList, OffsetsAre32BitAndTheTotalIsChecked) {
+  static_assert(std::is_same_v<decltype(NeighborList::offset)::value_type, std::uint32_t>);
+  EXPECT_NO_THROW(check_neighbor_total(kMaxNeighborEntries, 1000, "neighbour search"));
+  try {
+    check_neighbor_total(kMaxNeighborEntries + 1, 1000, "neighbour search");
+    ADD_FAILURE() << "2^32 candidates accepted";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 2^32 - 1 candidates; run on more ranks"), std::string::npos) << e.what();
+  }
 }
