@@ -289,6 +289,7 @@ int Simulation::run() {
 
     PetscLogStagePush(step_stage);
     engine_->set_step(step_);
+    physics_->begin_step(*engine_, time_, step_);
     const double stable = std::min(physics_->stable_dt(*engine_), dt_max);
     dt_ = driver_.step_size(time_, stable, next_frame_);
     if (!(dt_ >= dt_min))

@@ -43,12 +43,14 @@ void Engine::distribute() {
 }
 
 void Engine::particles_changed(Species s, bool rebuild_now) {
+  ++state(s).version;
   state(s).needs_rebuild = true;
   if (rebuild_now) rebuild(state(s));
 }
 
 void Engine::rebuild(SpeciesState& st) {
   ScopedEvent event("NeighbourRebuild");
+  ++st.version;  // particles migrate: indices change
   statistics_.particles_migrated += migrate(decomposition_, st.particles, st.position);
   ++statistics_.migrations;
   const double width = st.support * (1 + settings_.skin_fraction);
@@ -97,11 +99,13 @@ void Engine::partition_lists(SpeciesState& st) {
 
 void Engine::mark_written(Species s, std::span<const FieldId> fields) {
   SpeciesState& st = state(s);
+  if (!fields.empty()) ++st.version;
   for (FieldId f : fields) st.ghost_fresh[static_cast<size_t>(f)] = 0;
 }
 
 void Engine::positions_moved(Species s) {
   SpeciesState& st = state(s);
+  ++st.version;
   st.ghost_fresh[static_cast<size_t>(st.position)] = 0;
   // Largest displacement since the last rebuild; the lists stay valid while it is below
   // half the skin (two particles approaching each other close at most the whole skin).

@@ -58,6 +58,7 @@ class Engine final : public StepContext {
   double max(double local) override;
   double min(double local) override;
   MPI_Comm comm() const override { return comm_; }
+  std::uint64_t state_version(Species s) const override { return state(s).version; }
 
   const Decomposition& decomposition() const { return decomposition_; }
   const EngineStatistics& statistics() const { return statistics_; }
@@ -75,6 +76,7 @@ class Engine final : public StepContext {
     std::vector<char> ghost_fresh;          // per field
     std::vector<double> reference_position;  // owned positions at the last rebuild
     bool needs_rebuild = true;
+    std::uint64_t version = 0;  // state_version
   };
   static size_t index(Species s) { return static_cast<size_t>(s); }
   SpeciesState& state(Species s);

@@ -29,6 +29,13 @@ class Physics {
   virtual void create_particles(StepContext& context, int rank, int size) = 0;
   // After the particles are distributed (fresh start) or restored (restart = true).
   virtual void initialize(StepContext& context, bool restart) = 0;
+  // Start of the step from `time` (collective): the run loop calls it before stable_dt and
+  // advance, on the state the step starts from, i.e. after whatever changed it (a restart, the
+  // last step's transitions, reseeding, rebalancing). A style computes here, once, what both
+  // stable_dt and advance read of that state (the film: Algorithm 1's fields, the gas, the
+  // time-step stiffness). Both must still work without it (tests call them alone), so it saves
+  // work but changes no result.
+  virtual void begin_step(StepContext& /*context*/, double /*time*/, std::uint64_t /*step*/) {}
   // Largest stable step for the current state (collective).
   virtual double stable_dt(StepContext& context) = 0;
   // Advance from `time` by `dt`; `step` is the index of this step (collective).

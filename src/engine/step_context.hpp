@@ -5,6 +5,7 @@
 // ghosts up to date first, so no pass reads a stale ghost.
 #include <mpi.h>
 
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
@@ -41,6 +42,11 @@ class StepContext {
   virtual double max(double local) = 0;
   virtual double min(double local) = 0;
   virtual MPI_Comm comm() const = 0;
+  // Changes whenever this species' state may have changed: owned values written (mark_written),
+  // positions moved, particles added, removed or migrated. An unchanged version means the same
+  // state, so what was computed from it still holds (FilmSolver::begin_step; cf. PETSc's object
+  // state counters).
+  virtual std::uint64_t state_version(Species s) const = 0;
 };
 
 struct Pass {

@@ -96,11 +96,15 @@ struct FilmKernels {
 };
 
 // 1 + the largest local index in the lists (at least n_owned): how far per-particle tables built
-// for a pass must reach into the ghosts.
+// for a pass must reach into the ghosts. Known from the partition for the engine's film lists
+// (NeighborList::index_extent), else a scan of every list.
 inline size_t neighbor_extent(const NeighborList& neighbors, size_t n_owned) {
-  std::uint32_t largest = 0;
-  for (std::uint32_t j : neighbors.index) largest = j > largest ? j : largest;
-  const size_t extent = neighbors.index.empty() ? 0 : static_cast<size_t>(largest) + 1;
+  size_t extent = neighbors.index_extent;
+  if (extent == 0 && !neighbors.index.empty()) {
+    std::uint32_t largest = 0;
+    for (std::uint32_t j : neighbors.index) largest = j > largest ? j : largest;
+    extent = static_cast<size_t>(largest) + 1;
+  }
   return extent > n_owned ? extent : n_owned;
 }
 
@@ -145,6 +149,13 @@ void surface_divergence_and_laplacian(size_t n_owned, const double* x, const dou
                                       const double* h, const double* velocity, const double* f,
                                       const NeighborList& neighbors, const FilmNeighborRule& rule, double* divergence,
                                       double* laplacian);
+
+// surface_divergence_and_laplacian with laplacian_stiffness (its return value) in the same loop:
+// the three results bitwise those of the separate functions (FilmSolver::begin_step).
+double surface_divergence_laplacian_and_stiffness(size_t n_owned, const double* x, const double* normal,
+                                                  const double* half_volume, const double* h, const double* velocity,
+                                                  const double* f, const NeighborList& neighbors,
+                                                  const FilmNeighborRule& rule, double* divergence, double* laplacian);
 
 // max_i Σ_j A_j 2|∇_s W_ij|/|r~_ij| over owned particles: bounds the spectrum of the discrete
 // Laplacian (Gershgorin: |λ| <= 2 × this), for the explicit time-step limits. 0 when empty.

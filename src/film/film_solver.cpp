@@ -329,14 +329,22 @@ void FilmSolver::seed_vortices(StepContext& context) {
 // ---------------------------------------------------------------------------------------------
 // The step
 
-std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t step) {
+Pass FilmSolver::preliminaries_pass(double time, double* stiffness) {
+  const FilmFields& f = fields_;
+  std::vector<FieldId> reads = {f.position, f.velocity, f.normal, f.half_volume, f.h};
+  if (has_walls()) reads.push_back(f.boundary);  // rim neighbours in ∇_s·u, κ_h, κ_c
+  return {"FilmPreliminaries", kFilm, reads, {f.gamma, f.divergence, f.kappa_h, f.two_kappa_c, f.pressure},
+          [this, time, stiffness](StepContext& c) { run_preliminaries(c, time, stiffness); }};
+}
+
+Pass FilmSolver::bubble_gas_pass() {
+  return {"FilmBubbleGas", kFilm, {}, {}, [this](StepContext& c) { run_bubble_gas(c); }};
+}
+
+std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t step, bool with_step_start) {
   const FilmFields& f = fields_;
   std::vector<Pass> passes;
-  std::vector<FieldId> preliminary_reads = {f.position, f.velocity, f.normal, f.half_volume, f.h};
-  if (has_walls()) preliminary_reads.push_back(f.boundary);  // rim neighbours in ∇_s·u, κ_h, κ_c
-  passes.push_back({"FilmPreliminaries", kFilm, preliminary_reads,
-                    {f.gamma, f.divergence, f.kappa_h, f.two_kappa_c, f.pressure},
-                    [this, time](StepContext& c) { run_preliminaries(c, time); }});
+  if (with_step_start) passes.push_back(preliminaries_pass(time, nullptr));
   passes.push_back({"FilmAdvectedHeight", kFilm, {}, {f.h_adv}, [this, dt](StepContext& c) { run_advected_height(c, dt); }});
   if (params_.surfactant_diffusivity > 0.0 || params_.vorticity_diffusivity > 0.0) {
     std::vector<FieldId> diffusion_reads = {f.position, f.normal, f.half_volume, f.h, f.surfactant, f.vorticity};
@@ -344,8 +352,8 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
     passes.push_back({"FilmDiffusion", kFilm, diffusion_reads, {f.surfactant, f.vorticity},
                       [this, dt](StepContext& c) { run_diffusion(c, dt); }});
   }
-  if (!bubbles_.empty())
-    passes.push_back({"FilmBubbleGas", kFilm, {}, {}, [this](StepContext& c) { run_bubble_gas(c); }});
+  // The gas volumes read x, n, V, h (Diffusion changes only Γ and ζ), so begin_step's are the same.
+  if (with_step_start && !bubbles_.empty()) passes.push_back(bubble_gas_pass());
   std::vector<FieldId> force_reads;
   if (params_.tangential_terms) {
     force_reads = {f.position, f.normal, f.half_volume, f.h, f.pressure};
@@ -375,11 +383,26 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
   return passes;
 }
 
+void FilmSolver::begin_step(StepContext& context, double time) {
+  step_start_.valid = false;
+  double stiffness = 0.0;
+  run_pass(context, preliminaries_pass(time, &stiffness));
+  if (!bubbles_.empty()) run_pass(context, bubble_gas_pass());
+  step_start_ = StepStart{true, context.state_version(kFilm), time, stiffness};
+}
+
+bool FilmSolver::step_start_current(const StepContext& context) const {
+  return step_start_.valid && context.state_version(kFilm) == step_start_.version;
+}
+
 void FilmSolver::advance(StepContext& context, double dt, double time, std::uint64_t step) {
   if (!(dt > 0.0 && std::isfinite(dt))) fail("film step " + std::to_string(step) + ": time step " + std::to_string(dt) + " s must be > 0");
+  // begin_step's Preliminaries and gas, if they are of this state and time (the walls move).
+  const bool started = step_start_current(context) && step_start_.time == time;
+  step_start_.valid = false;
   time_ = time + dt;  // the time of the positions FilmHeight (and FilmReseed) see
-  wall_phi_valid_ = false;  // the positions of the last step are gone
-  for (const Pass& pass : step_passes(dt, time, step)) run_pass(context, pass);
+  if (!started) wall_phi_valid_ = false;  // the positions of the last step are gone
+  for (const Pass& pass : step_passes(dt, time, step, !started)) run_pass(context, pass);
 }
 
 std::string FilmSolver::rim_marker_problem(const ParticleSet& ps) const {
@@ -423,7 +446,7 @@ const std::vector<double>& FilmSolver::wall_distances_at(StepContext& context, d
   return wall_phi_;
 }
 
-void FilmSolver::run_preliminaries(StepContext& context, double time) {
+void FilmSolver::run_preliminaries(StepContext& context, double time, double* stiffness) {
   ParticleSet& ps = context.particles(kFilm);
   const NeighborList& nl = context.neighbors(kFilm);
   const size_t n = ps.n_owned();
@@ -441,8 +464,11 @@ void FilmSolver::run_preliminaries(StepContext& context, double time) {
   if (!rims) {
     // Without solids both in one neighbour loop (the same bits as the two calls below).
     ScopedEvent event("FilmDivergenceKappaH");
-    compute_divergence_and_kappa_h(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, kappa_h);
+    compute_divergence_and_kappa_h(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, kappa_h,
+                                   stiffness);
   } else {
+    // The stiffness sums over every neighbour (no skip mask, no rim areas): its own loop.
+    if (stiffness) *stiffness = laplacian_stiffness(n, x, normal, V, h, nl, rule);
     {
       ScopedEvent event("FilmDivergence");
       surface_divergence(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, rims);
@@ -736,12 +762,15 @@ FilmTimeStepLimits FilmSolver::time_step_limits(StepContext& context) {
   in.min_h = context.min(h_min);
   in.max_h = context.max(h_max);
   in.max_gamma = params_.gamma0 - params_.gamma_a * context.min(min_surfactant);
-  in.laplacian_stiffness = context.max(laplacian_stiffness(n, ps.data(fields_.position), ps.data(fields_.normal),
-                                                           ps.data(fields_.half_volume), h, context.neighbors(kFilm),
-                                                           neighbor_rule()));
+  // The stiffness and the gas of this state: begin_step's while the state is the one it saw.
+  const bool started = step_start_current(context);
+  in.laplacian_stiffness =
+      context.max(started ? step_start_.stiffness
+                          : laplacian_stiffness(n, ps.data(fields_.position), ps.data(fields_.normal),
+                                                ps.data(fields_.half_volume), h, context.neighbors(kFilm), neighbor_rule()));
   // The gas state of the current positions, so the step does not depend on what was evaluated
   // before (a step's gas pass, diagnostics, or nothing after a restart).
-  if (!bubbles_.empty()) run_bubble_gas(context);
+  if (!bubbles_.empty() && !started) run_bubble_gas(context);
   for (const BubbleGas& b : bubbles_)
     in.breathing_frequency = std::max(in.breathing_frequency, breathing_frequency(b, params_.density));
   return film_time_step_limits(params_, in);

@@ -7,10 +7,13 @@
 //   ... the scene fills position, velocity, half_volume, (mass), (normal), bubble, boundary ...
 //   solver.setup(context, options);          // fresh start: frames, h, ĥ, gas constants, vortices
 //   or solver.load_state(context, saved);    // restart: particles come from the checkpoint
-//   loop: dt = min(solver.stable_dt(context), frame remainder); solver.advance(context, dt, t, step);
+//   loop: solver.begin_step(context, t);   // optional: computes what stable_dt and advance share
+//         dt = min(solver.stable_dt(context), frame remainder); solver.advance(context, dt, t, step);
 //
 // One step (decisions: Algorithm 1 → ĥ, Γ updates → forces → velocity → position → frames → h):
 // ("b" = the boundary field, read only when solids exist; "bubble" = the bubble index.)
+// begin_step runs the first pass and FilmBubbleGas on the state the step starts from (both
+// read nothing the later passes change), then stable_dt and advance reuse them: see begin_step.
 //   FilmPreliminaries  reads x u n V h (b)    writes γ, ∇_s·u_s, κ_h, 2κ_c, p     (Alg. 1)
 //   FilmAdvectedHeight (local + global sum)   writes ĥ                            (Alg. 3 l. 3)
 //   FilmDiffusion      reads x n V h Γ ζ (b)  writes Γ, ζ                         (Alg. 3 l. 4)
@@ -121,9 +124,18 @@ class FilmSolver {
   std::vector<std::string> diagnostic_columns() const;
   std::vector<double> diagnostic_row(const FilmDiagnostics& d) const;
 
-  // The passes of one step from `time` to `time + dt` (step number `step`).
-  std::vector<Pass> step_passes(double dt, double time, std::uint64_t step);
+  // The passes of one step from `time` to `time + dt` (step number `step`); without the step
+  // start (FilmPreliminaries, FilmBubbleGas) when `with_step_start` is false.
+  std::vector<Pass> step_passes(double dt, double time, std::uint64_t step, bool with_step_start = true);
   void advance(StepContext& context, double dt, double time, std::uint64_t step);
+
+  // Collective. The start of the step from `time` (Physics::begin_step; the run loop calls it
+  // before stable_dt and advance): FilmPreliminaries, with the time-step stiffness in its
+  // divergence/κ_h loop, and the bubble gas, both of the state the step starts from. While the
+  // film's state is unchanged (StepContext::state_version) stable_dt takes the stiffness and gas
+  // from here, and advance at the same `time` skips those two passes. Optional: without it, or
+  // once the state has changed, stable_dt and advance compute them themselves, with the same bits.
+  void begin_step(StepContext& context, double time);
 
   // Collective. The film's stable time step (the engine also clips to the frame remainder).
   double stable_dt(StepContext& context) { return time_step_limits(context).dt(); }
@@ -150,7 +162,19 @@ class FilmSolver {
   FilmNeighborRule neighbor_rule() const { return {support_radius(), params_.neighbor_normal_dot}; }
 
  private:
-  void run_preliminaries(StepContext& context, double time);
+  // With `stiffness`: also this rank's laplacian_stiffness, in the fused loop when it runs.
+  void run_preliminaries(StepContext& context, double time, double* stiffness = nullptr);
+  Pass preliminaries_pass(double time, double* stiffness);
+  Pass bubble_gas_pass();
+  // begin_step's results, valid while the film's state_version is `version` (and for advance,
+  // at `time`).
+  struct StepStart {
+    bool valid = false;
+    std::uint64_t version = 0;
+    double time = 0.0;
+    double stiffness = 0.0;  // this rank's max_i Σ_j A_j L_ij
+  };
+  bool step_start_current(const StepContext& context) const;
   void run_advected_height(StepContext& context, double dt);
   void run_diffusion(StepContext& context, double dt);
   void run_bubble_gas(StepContext& context);
@@ -184,6 +208,7 @@ class FilmSolver {
   double wall_phi_time_ = 0.0;
   bool wall_phi_valid_ = false;
   bool bubbles_opened_ = false;
+  StepStart step_start_;
 };
 
 }  // namespace tfsph

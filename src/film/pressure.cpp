@@ -20,8 +20,13 @@ void compute_kappa_h(size_t n_owned, const double* x, const double* normal, cons
 
 void compute_divergence_and_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                                     const double* h, const double* velocity, const NeighborList& neighbors,
-                                    const FilmNeighborRule& rule, double* divergence, double* kappa_h) {
-  surface_divergence_and_laplacian(n_owned, x, normal, half_volume, h, velocity, h, neighbors, rule, divergence, kappa_h);
+                                    const FilmNeighborRule& rule, double* divergence, double* kappa_h,
+                                    double* stiffness) {
+  if (stiffness)
+    *stiffness = surface_divergence_laplacian_and_stiffness(n_owned, x, normal, half_volume, h, velocity, h, neighbors,
+                                                            rule, divergence, kappa_h);
+  else
+    surface_divergence_and_laplacian(n_owned, x, normal, half_volume, h, velocity, h, neighbors, rule, divergence, kappa_h);
   halve(n_owned, kappa_h);
 }
 

@@ -34,10 +34,12 @@ void compute_kappa_h(size_t n_owned, const double* x, const double* normal, cons
                      const double* skip = nullptr);
 
 // compute_kappa_h without solids, together with ∇_s·u (eqs. 15–17) in one neighbour loop
-// (surface_divergence_and_laplacian): both results bitwise as from the separate calls.
+// (surface_divergence_and_laplacian): both results bitwise as from the separate calls. With
+// `stiffness`, the same loop also gives laplacian_stiffness (this rank's, for the time step).
 void compute_divergence_and_kappa_h(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                                     const double* h, const double* velocity, const NeighborList& neighbors,
-                                    const FilmNeighborRule& rule, double* divergence, double* kappa_h);
+                                    const FilmNeighborRule& rule, double* divergence, double* kappa_h,
+                                    double* stiffness = nullptr);
 
 // Coefficients of eq. (20) in SI.
 struct PressureCoefficients {

@@ -40,36 +40,66 @@ Check check_scalar(const double* x, const std::uint32_t* c, size_t begin, size_t
 }
 
 #if TFSPH_PREFIX_AVX2
-// The same check four candidates at a time: the same IEEE operations in each lane ((dx dx + dy dy)
-// + dz dz, no FMA), so the same answer.
+// Bit l set when candidate c[k + l] is inside: the same IEEE operations in each lane as inside()
+// ((dx dx + dy dy) + dz dz, no FMA), so the same answer.
+__attribute__((target("avx2"))) inline int inside_bits(const double* x, const std::uint32_t* c, __m256d cx, __m256d cy,
+                                                       __m256d cz, __m256d limit) {
+  const __m256i xyz = _mm256_set_epi64x(0, -1, -1, -1);
+  const __m256d v0 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[0]), xyz);
+  const __m256d v1 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[1]), xyz);
+  const __m256d v2 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[2]), xyz);
+  const __m256d v3 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[3]), xyz);
+  const __m256d t0 = _mm256_unpacklo_pd(v0, v1), t1 = _mm256_unpackhi_pd(v0, v1);
+  const __m256d t2 = _mm256_unpacklo_pd(v2, v3), t3 = _mm256_unpackhi_pd(v2, v3);
+  const __m256d dx = _mm256_sub_pd(_mm256_permute2f128_pd(t0, t2, 0x20), cx);
+  const __m256d dy = _mm256_sub_pd(_mm256_permute2f128_pd(t1, t3, 0x20), cy);
+  const __m256d dz = _mm256_sub_pd(_mm256_permute2f128_pd(t0, t2, 0x31), cz);
+  const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+  return _mm256_movemask_pd(_mm256_cmp_pd(d2, limit, _CMP_LT_OQ));
+}
+
+// The check four candidates at a time, in three runs so that no block works out what it expects:
+// the blocks before p (all four inside), the one block across p, the blocks after it (none inside).
 __attribute__((target("avx2"))) Check check_avx2(const double* x, const std::uint32_t* c, size_t count, size_t p,
                                                  const double* xi, double r2) {
   const __m256d cx = _mm256_set1_pd(xi[0]), cy = _mm256_set1_pd(xi[1]), cz = _mm256_set1_pd(xi[2]);
   const __m256d limit = _mm256_set1_pd(r2);
-  const __m256i xyz = _mm256_set_epi64x(0, -1, -1, -1);
   Check r;
+  int all_in = 0xf, any_in = 0;
   size_t k = 0;
-  for (; k + 4 <= count; k += 4) {
-    const __m256d v0 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[k]), xyz);
-    const __m256d v1 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[k + 1]), xyz);
-    const __m256d v2 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[k + 2]), xyz);
-    const __m256d v3 = _mm256_maskload_pd(x + 3 * static_cast<size_t>(c[k + 3]), xyz);
-    const __m256d t0 = _mm256_unpacklo_pd(v0, v1), t1 = _mm256_unpackhi_pd(v0, v1);
-    const __m256d t2 = _mm256_unpacklo_pd(v2, v3), t3 = _mm256_unpackhi_pd(v2, v3);
-    const __m256d dx = _mm256_sub_pd(_mm256_permute2f128_pd(t0, t2, 0x20), cx);
-    const __m256d dy = _mm256_sub_pd(_mm256_permute2f128_pd(t1, t3, 0x20), cy);
-    const __m256d dz = _mm256_sub_pd(_mm256_permute2f128_pd(t0, t2, 0x31), cz);
-    const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-    const int bits = _mm256_movemask_pd(_mm256_cmp_pd(d2, limit, _CMP_LT_OQ));
+  for (; k + 4 <= p && k + 4 <= count; k += 4) {
+    const int bits = inside_bits(x, &c[k], cx, cy, cz, limit);
     r.in_count += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(bits)));
-    // Bit l expected set iff k + l < p.
-    const int expected = k + 4 <= p ? 0xf : (k >= p ? 0 : (1 << (p - k)) - 1);
-    r.unchanged &= bits == expected;
+    all_in &= bits;
   }
+  if (k < p && k + 4 <= count) {  // bit l expected set iff k + l < p
+    const int bits = inside_bits(x, &c[k], cx, cy, cz, limit);
+    r.in_count += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(bits)));
+    r.unchanged = bits == (1 << (p - k)) - 1;
+    k += 4;
+  }
+  for (; k + 4 <= count; k += 4) {
+    const int bits = inside_bits(x, &c[k], cx, cy, cz, limit);
+    r.in_count += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(bits)));
+    any_in |= bits;
+  }
+  r.unchanged = r.unchanged && all_in == 0xf && any_in == 0;
   return check_scalar(x, c, k, count, p, xi, r2, r);
 }
 
+// 1 + the largest index (0 for none), eight at a time.
+__attribute__((target("avx2"))) std::uint32_t index_extent_avx2(const std::uint32_t* c, size_t count) {
+  std::uint32_t largest = 0;
+  for (size_t k = 0; k < count; ++k) largest = c[k] > largest ? c[k] : largest;
+  return count ? largest + 1 : 0;
+}
 #endif
+
+std::uint32_t index_extent_scalar(const std::uint32_t* c, size_t count) {
+  std::uint32_t largest = 0;
+  for (size_t k = 0; k < count; ++k) largest = c[k] > largest ? c[k] : largest;
+  return count ? largest + 1 : 0;
+}
 
 }  // namespace
 
@@ -121,6 +151,13 @@ void partition_active(NeighborList& list, const double* x, std::span<const std::
     }
     std::copy(merged.begin(), merged.end(), c);
   }
+  // The same indices as before, but the list may be new: cheaper here than in every pass.
+#if TFSPH_PREFIX_AVX2
+  list.index_extent = vector ? index_extent_avx2(list.index.data(), list.index.size())
+                             : index_extent_scalar(list.index.data(), list.index.size());
+#else
+  list.index_extent = index_extent_scalar(list.index.data(), list.index.size());
+#endif
 }
 
 }  // namespace tfsph

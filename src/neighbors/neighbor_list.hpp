@@ -22,6 +22,10 @@ struct NeighborList {
   std::vector<std::uint32_t> index;   // local particle indices
   std::vector<std::uint32_t> active;  // empty, or per owned particle the length of its active prefix
   double active_radius2 = 0.0;        // square of the active radius (when `active` is filled)
+  // 1 + the largest index in `index` when partition_active last ran (0: not known), so passes
+  // sizing per-particle tables need not scan every list (film_operators.hpp neighbor_extent).
+  // Code that changes `index` afterwards resets it to 0 or partitions again.
+  std::uint32_t index_extent = 0;
 
   size_t n_particles() const { return offset.empty() ? 0 : offset.size() - 1; }
   // All candidates of i: one ascending-id run, or for a partitioned list (active filled) the

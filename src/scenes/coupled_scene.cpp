@@ -133,6 +133,9 @@ class CoupledPhysics final : public Physics {
     context.mark_written(kBulk, std::span<const FieldId>(&f.surfactant, 1));
   }
 
+  // The film's step start; the transitions of the last step ran before it, so it sees their film.
+  void begin_step(StepContext& context, double time, std::uint64_t) override { film_.begin_step(context, time); }
+
   double stable_dt(StepContext& context) override {
     // The bulk's limits are those of its spacing whether or not it has particles; with none
     // (before a puncture, after every drop merged) it constrains nothing.

@@ -198,6 +198,7 @@ class FilmScenePhysics final : public Physics {
     solver_.setup(context, options);
   }
 
+  void begin_step(StepContext& context, double time, std::uint64_t) override { solver_.begin_step(context, time); }
   double stable_dt(StepContext& context) override { return solver_.stable_dt(context); }
   void advance(StepContext& context, double time, double dt, std::uint64_t step) override {
     solver_.advance(context, dt, time, step);

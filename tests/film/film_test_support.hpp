@@ -24,13 +24,20 @@ class SerialFilmContext final : public StepContext {
   ParticleSet& particles(Species) override { return particles_; }
   const NeighborList& neighbors(Species) override;
   void update_ghosts(Species, std::span<const FieldId>) override {}
-  void mark_written(Species, std::span<const FieldId>) override {}
-  void positions_moved(Species) override { dirty_ = true; }
-  void particles_changed(Species) override { dirty_ = true; }
+  void mark_written(Species, std::span<const FieldId> fields) override { version_ += !fields.empty(); }
+  void positions_moved(Species) override {
+    dirty_ = true;
+    ++version_;
+  }
+  void particles_changed(Species) override {
+    dirty_ = true;
+    ++version_;
+  }
   void sum(std::span<ExactAccumulator>) override {}
   double max(double local) override { return local; }
   double min(double local) override { return local; }
   MPI_Comm comm() const override { return MPI_COMM_SELF; }
+  std::uint64_t state_version(Species) const override { return version_; }
 
   size_t neighbor_builds() const { return builds_; }
 
@@ -40,6 +47,7 @@ class SerialFilmContext final : public StepContext {
   NeighborList list_;
   bool dirty_ = true;
   size_t builds_ = 0;
+  std::uint64_t version_ = 0;
 };
 
 // Positions (3 per particle) of common layouts.

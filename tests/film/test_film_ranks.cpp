@@ -1,7 +1,10 @@
 // Rank-count independence (decisions.md item 12): the film solver run on the parallel engine at
 // 1, 2 and 3 ranks gives bitwise the same particle state as the serial harness, here with every
 // term switched on (tangential pressure, Marangoni, viscosity, vorticity confinement and
-// diffusion, surfactant diffusion, closed-bubble gas, an impulse and gravity).
+// diffusion, surfactant diffusion, closed-bubble gas, an impulse and gravity). The engine run takes
+// the run loop's order (FilmSolver::begin_step, stable_dt, advance) on most steps, the serial
+// one never calls begin_step, so both paths must give the same bits; on one step the velocities
+// change after begin_step, which must make stable_dt and advance compute the step start again.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -58,6 +61,12 @@ void fill_surfactant(ParticleSet& ps, const FilmFields& f) {
 }
 
 constexpr int kSteps = 30;
+constexpr int kPerturbedStep = 12;
+
+// A change of state between begin_step and advance (the velocities, so ∇_s·u and p change).
+void perturb_velocities(ParticleSet& ps, const FilmFields& f) {
+  for (size_t i = 0; i < 3 * ps.n_owned(); ++i) ps.data(f.velocity)[i] *= 1.01;
+}
 
 TEST(FilmRanks, EngineRunMatchesTheSerialRunBitwise) {
   int rank = 0, size = 1;
@@ -73,6 +82,7 @@ TEST(FilmRanks, EngineRunMatchesTheSerialRunBitwise) {
   double t = 0.0;
   std::vector<double> dts;
   for (int step = 0; step < kSteps; ++step) {
+    if (step == kPerturbedStep) perturb_velocities(context->particles(Species::kFilm), serial.fields());
     const double dt = serial.stable_dt(*context);
     serial.advance(*context, dt, t, static_cast<std::uint64_t>(step));
     t += dt;
@@ -102,6 +112,11 @@ TEST(FilmRanks, EngineRunMatchesTheSerialRunBitwise) {
   t = 0.0;
   for (int step = 0; step < kSteps; ++step) {
     engine.set_step(static_cast<std::uint64_t>(step));
+    if (step % 5 != 4) parallel.begin_step(engine, t);  // every fifth step without, as a test harness would
+    if (step == kPerturbedStep) {
+      perturb_velocities(engine.particles(Species::kFilm), f);
+      engine.mark_written(Species::kFilm, std::span<const FieldId>(&f.velocity, 1));
+    }
     const double dt = parallel.stable_dt(engine);
     EXPECT_EQ(dt, dts[static_cast<size_t>(step)]) << "step " << step;
     parallel.advance(engine, dt, t, static_cast<std::uint64_t>(step));

@@ -1,7 +1,9 @@
 // Rank-count independence with rims and reseeding (decisions.md item 12): a disk in a moving
 // circular rim under gravity, pulled away from the rim so that particles are reseeded, run on the
 // parallel engine at 1, 2 and 3 ranks, gives bitwise the serial harness's state (matched by id,
-// since reseeded ids are (1<<63) | (step<<28) | rim id).
+// since reseeded ids are (1<<63) | (step<<28) | rim id). The engine run calls begin_step before
+// stable_dt as the run loop does, the serial one does not: the two paths give the same bits with
+// moving walls (φ at the step's time) and reseeding (particles added at the end of a step).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -82,6 +84,7 @@ TEST(FilmRimRanks, ReseedingRunMatchesTheSerialRunBitwise) {
   t = 0.0;
   for (int step = 0; step < kSteps; ++step) {
     engine.set_step(static_cast<std::uint64_t>(step));
+    parallel.begin_step(engine, t);
     const double dt = parallel.stable_dt(engine);
     EXPECT_EQ(dt, dts[static_cast<size_t>(step)]) << "step " << step;
     parallel.advance(engine, dt, t, static_cast<std::uint64_t>(step));

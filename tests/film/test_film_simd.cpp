@@ -148,6 +148,19 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
     for (size_t k = 0; k < 2 * n; ++k) differ += std::memcmp(&both[k], &out[k], sizeof(double)) != 0;
     EXPECT_EQ(differ, 0u) << "fused divergence and laplacian";
   });
+  expect_same_bits("divergence, laplacian and stiffness in one loop", 2 * n + 1, [&](double* out) {
+    // Against the three functions called one by one (with whichever loops are on).
+    std::vector<double> all(2 * n + 1);
+    all[2 * n] = surface_divergence_laplacian_and_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(),
+                                                            f.velocity.data(), f.surfactant.data(), f.list, f.rule,
+                                                            all.data(), all.data() + n);
+    surface_divergence(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(), f.list, f.rule, out);
+    surface_laplacian(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.surfactant.data(), f.list, f.rule, out + n);
+    out[2 * n] = laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule);
+    size_t differ = 0;
+    for (size_t k = 0; k < 2 * n + 1; ++k) differ += std::memcmp(&all[k], &out[k], sizeof(double)) != 0;
+    EXPECT_EQ(differ, 0u) << "fused divergence, laplacian and stiffness";
+  });
   expect_same_bits("stiffness", 1, [&](double* out) {
     out[0] = laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule);
   });
@@ -189,6 +202,10 @@ std::vector<double> all_passes(const Film& f, const NeighborList& list) {
     surface_laplacian(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.surfactant.data(), list, f.rule, o);
   });
   take(1, [&](double* o) { o[0] = laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule); });
+  take(2 * n + 1, [&](double* o) {
+    o[2 * n] = surface_divergence_laplacian_and_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(),
+                                                          f.velocity.data(), f.surfactant.data(), list, f.rule, o, o + n);
+  });
   take(n, [&](double* o) { compute_mean_curvature(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, o); });
   take(2 * n, [&](double* o) {
     const DiffusedField fields[2] = {{f.surfactant.data(), 1.0, o}, {f.vorticity.data(), 2.0, o + n}};
@@ -255,6 +272,10 @@ TEST(FilmSimd, ActivePrefixGivesTheSameBits) {
     }
     partition_active(f.list, f.x.data(), f.ids, f.rule.support);
     expect_partitioned(f, full, f.list);
+    // The extent the passes size their tables by comes from the partition, equal to a scan.
+    full.index_extent = 0;
+    EXPECT_EQ(f.list.index_extent, 1 + *std::max_element(f.list.index.begin(), f.list.index.end()));
+    EXPECT_EQ(neighbor_extent(f.list, f.n), neighbor_extent(full, f.n));
     for (const bool vector : {true, false}) {
       simd::avx2_enabled() = vector && __builtin_cpu_supports("avx2");
       const std::vector<double> a = all_passes(f, full), b = all_passes(f, f.list);

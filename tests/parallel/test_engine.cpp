@@ -271,3 +271,46 @@ TEST(Engine, FilmPrefixFollowsUnevenMovesWithoutRebuild) {
   MPI_Allreduce(&crossed, &all, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_GT(all, 0u) << "no candidate crossed the support: the test would not see a stale prefix";
 }
+
+// state_version changes with every call that may change a species' state (written fields, moved
+// positions, added/removed particles, rebuilds), on every rank alike, and not with what leaves
+// the state alone (ghost updates, reductions), nor with another species' changes.
+TEST(Engine, StateVersionFollowsStateChanges) {
+  Engine engine(MPI_COMM_WORLD, EngineSettings{});
+  engine.add_species(Species::kFilm, test_registry(), 0.05);
+  engine.add_species(Species::kBulk, test_registry(), 0.06);
+  fill_slab(engine, Species::kFilm, 4000);
+  fill_slab(engine, Species::kBulk, 4000);
+  engine.distribute();
+  const Species film = Species::kFilm;
+  ParticleSet& p = engine.particles(film);
+  const FieldId tag = p.fields().require("tag"), scratch = p.fields().require("scratch");
+  std::uint64_t v = engine.state_version(film);
+  const auto changed = [&] {
+    const std::uint64_t now = engine.state_version(film);
+    const bool differs = now != v;
+    v = now;
+    return differs;
+  };
+  const FieldId reads[] = {tag, scratch};
+  engine.update_ghosts(film, reads);
+  engine.max(1.0);
+  EXPECT_FALSE(changed()) << "ghost updates and reductions leave the state alone";
+  engine.mark_written(film, std::span<const FieldId>(&scratch, 1));
+  EXPECT_TRUE(changed()) << "mark_written";
+  engine.mark_written(film, {});
+  EXPECT_FALSE(changed()) << "mark_written of no field";
+  engine.mark_written(Species::kBulk, std::span<const FieldId>(&scratch, 1));
+  engine.positions_moved(Species::kBulk);
+  EXPECT_FALSE(changed()) << "the other species";
+  engine.positions_moved(film);  // no move: no rebuild, still a new version
+  EXPECT_TRUE(changed()) << "positions_moved";
+  engine.particles_changed(film);
+  EXPECT_TRUE(changed()) << "particles_changed";
+  engine.distribute();
+  EXPECT_TRUE(changed()) << "distribute";
+  // Every rank took the same calls: the same version everywhere.
+  const double mine = static_cast<double>(v);
+  EXPECT_EQ(engine.max(mine), mine);
+  EXPECT_EQ(engine.min(mine), mine);
+}
