@@ -78,10 +78,11 @@ TFSPH_AVX2 size_t laplacian_blocks(const double* x, const double* normal, const 
 // divergence_blocks and laplacian_blocks (f = h) in one loop: the film rule, the loads of x_j,
 // n_j, A_j and |r~| once for both. Each sum takes the same lane terms in the same order as in
 // its own loop, so both are bitwise those of the two loops.
-TFSPH_AVX2 size_t divergence_laplacian_blocks(const double* x, const double* normal, const double* area,
-                                              const double* velocity, const double* f, std::span<const std::uint32_t> list,
-                                              const simd::Centre& c, const FilmKernels& kernel, const double* ui, double fi,
-                                              double& divergence, double& laplacian) {
+TFSPH_BLOCK_BODY size_t divergence_laplacian_blocks_body(const double* x, const double* normal, const double* area,
+                                                         const double* velocity, const double* f,
+                                                         std::span<const std::uint32_t> list, const simd::Centre& c,
+                                                         const FilmKernels& kernel, const double* ui, double fi,
+                                                         double& divergence, double& laplacian) {
   const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
   const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), f_i = _mm256_set1_pd(fi);
   const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
@@ -100,7 +101,57 @@ TFSPH_AVX2 size_t divergence_laplacian_blocks(const double* x, const double* nor
   }
   return k;
 }
+TFSPH_AVX2 size_t divergence_laplacian_blocks_avx2(const double* x, const double* normal, const double* area,
+                                                   const double* velocity, const double* f,
+                                                   std::span<const std::uint32_t> list, const simd::Centre& c,
+                                                   const FilmKernels& kernel, const double* ui, double fi,
+                                                   double& divergence, double& laplacian) {
+  return divergence_laplacian_blocks_body(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian);
+}
+TFSPH_AVX512 size_t divergence_laplacian_blocks_avx512(const double* x, const double* normal, const double* area,
+                                                       const double* velocity, const double* f,
+                                                       std::span<const std::uint32_t> list, const simd::Centre& c,
+                                                       const FilmKernels& kernel, const double* ui, double fi,
+                                                       double& divergence, double& laplacian) {
+  return divergence_laplacian_blocks_body(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian);
+}
+size_t divergence_laplacian_blocks(const double* x, const double* normal, const double* area, const double* velocity,
+                                   const double* f, std::span<const std::uint32_t> list, const simd::Centre& c,
+                                   const FilmKernels& kernel, const double* ui, double fi, double& divergence,
+                                   double& laplacian) {
+  return simd::have_avx512()
+             ? divergence_laplacian_blocks_avx512(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian)
+             : divergence_laplacian_blocks_avx2(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian);
+}
+
+TFSPH_AVX2 std::uint32_t largest_index_avx2(const std::uint32_t* v, size_t n) {
+  __m256i m0 = _mm256_setzero_si256(), m1 = _mm256_setzero_si256();
+  size_t k = 0;
+  for (; k + 16 <= n; k += 16) {
+    m0 = _mm256_max_epu32(m0, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + k)));
+    m1 = _mm256_max_epu32(m1, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + k + 8)));
+  }
+  alignas(32) std::uint32_t lane[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lane), _mm256_max_epu32(m0, m1));
+  std::uint32_t largest = 0;
+  for (std::uint32_t l : lane) largest = l > largest ? l : largest;
+  for (; k < n; ++k) largest = v[k] > largest ? v[k] : largest;
+  return largest;
+}
 #endif
+
+}  // namespace
+
+std::uint32_t largest_neighbor_index(const NeighborList& neighbors) {
+#if TFSPH_FILM_SIMD
+  if (simd::have_avx2()) return largest_index_avx2(neighbors.index.data(), neighbors.index.size());
+#endif
+  std::uint32_t largest = 0;
+  for (std::uint32_t j : neighbors.index) largest = j > largest ? j : largest;
+  return largest;
+}
+
+namespace {
 
 // A_j = V_j/h_j for every particle a pass can reach, evaluated once per particle rather than once
 // per pair (the same division, so the same bits).
@@ -234,6 +285,7 @@ void surface_divergence(size_t n_owned, const double* x, const double* normal, c
     if (vector) {
       simd::Centre c;
       simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+      c.inside = simd::prefix_is_exact(neighbors, rule.support);
       list = list.subspan(divergence_blocks(x, normal, area.data(), velocity, list, c, kernel, &velocity[3 * i], sum));
     }
 #endif
@@ -260,6 +312,7 @@ void surface_laplacian(size_t n_owned, const double* x, const double* normal, co
     if (vector) {
       simd::Centre c;
       simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+      c.inside = simd::prefix_is_exact(neighbors, rule.support);
       list = list.subspan(laplacian_blocks(x, normal, area.data(), f, list, c, kernel, f[i], sum));
     }
 #endif
@@ -312,6 +365,7 @@ void surface_divergence_and_laplacian(size_t n_owned, const double* x, const dou
     std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
     simd::Centre c;
     simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+    c.inside = simd::prefix_is_exact(neighbors, rule.support);
     list = list.subspan(divergence_laplacian_blocks(x, normal, area.data(), velocity, f, list, c, kernel, ui, f[i], div, lap));
     // The tails by the two scalar loops (without rims or skip mask).
     divergence[i] = divergence_scalar(i, list, x, normal, velocity, area.data(), kernel, rule, nullptr, div);

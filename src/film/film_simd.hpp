@@ -15,6 +15,11 @@
 #define TFSPH_FILM_SIMD 1
 #include <immintrin.h>
 #define TFSPH_AVX2 __attribute__((target("avx2")))
+// A block loop written once (TFSPH_BLOCK_BODY) and compiled twice, into a TFSPH_AVX2 and a
+// TFSPH_AVX512 wrapper: the same intrinsics, so the same IEEE operations; the AVX-512VL build
+// only has 32 registers to keep them in (have_avx512() picks it at run time).
+#define TFSPH_AVX512 __attribute__((target("avx2,avx512f,avx512vl")))
+#define TFSPH_BLOCK_BODY __attribute__((target("avx2"), always_inline)) inline
 #else
 #define TFSPH_FILM_SIMD 0
 #endif
@@ -29,6 +34,13 @@ inline bool& avx2_enabled() {
   return enabled;
 }
 inline bool have_avx2() { return avx2_enabled(); }
+// Whether the block loops run in their AVX-512VL build (core/cpu_features.hpp; tests turn it off
+// to check the AVX2 build too).
+inline bool& avx512_enabled() {
+  static bool enabled = avx512_loops_allowed();
+  return enabled;
+}
+inline bool have_avx512() { return avx2_enabled() && avx512_enabled(); }
 
 // Four candidates j of particle i after the film rule (film_neighbors.hpp).
 struct Block {
@@ -39,10 +51,21 @@ struct Block {
   int bits;                // bit l set: candidate l is a film neighbour of i
 };
 
-// Broadcast values of particle i and of the rule.
+// Broadcast values of particle i and of the rule. `inside`: every candidate handed to film_block is
+// known to pass the distance test (the list's active prefix at this support, prefix_is_exact), so
+// only the normal test runs.
 struct Centre {
   __m256d x[3], n[3], support2, min_dot;
+  bool inside = false;
 };
+
+// Whether neighbors.within(i, support) is exactly the candidates with |x_j − x_i|² < H² at the
+// current positions: the list is partitioned at this support (neighbors/active_prefix.hpp uses the
+// rule's test, operation for operation) and, as the engine guarantees and within() already needs,
+// re-partitioned whenever the positions moved.
+inline bool prefix_is_exact(const NeighborList& neighbors, double support) {
+  return !neighbors.active.empty() && neighbors.active_radius2 == support * support;
+}
 
 TFSPH_AVX2 inline void load_centre(const double* xi, const double* ni, double support, double min_normal_dot, Centre& c) {
   for (int k = 0; k < 3; ++k) {
@@ -87,9 +110,13 @@ TFSPH_AVX2 inline int film_block(const double* x, const double* normal, const st
   __m256d* xj = b.xj;
   __m256d d[3];
   load3(x, idx, xj);
-  for (int k = 0; k < 3; ++k) d[k] = _mm256_sub_pd(xj[k], c.x[k]);  // x_j − x_i, as is_film_neighbor
-  b.bits = _mm256_movemask_pd(_mm256_cmp_pd(dot3(d, d), c.support2, _CMP_LT_OQ));
-  if (!b.bits) return 0;
+  if (c.inside) {
+    b.bits = 0xf;
+  } else {
+    for (int k = 0; k < 3; ++k) d[k] = _mm256_sub_pd(xj[k], c.x[k]);  // x_j − x_i, as is_film_neighbor
+    b.bits = _mm256_movemask_pd(_mm256_cmp_pd(dot3(d, d), c.support2, _CMP_LT_OQ));
+    if (!b.bits) return 0;
+  }
   load3(normal, idx, b.nj);
   b.bits &= _mm256_movemask_pd(_mm256_cmp_pd(dot3(c.n, b.nj), c.min_dot, _CMP_GE_OQ));
   for (int k = 0; k < 3; ++k) b.r[k] = _mm256_sub_pd(c.x[k], xj[k]);
@@ -146,17 +173,31 @@ TFSPH_AVX2 inline __m256d add_transposed(__m256d acc, __m256d a0, __m256d a1, __
   return acc;
 }
 
-// Lane mask of the low four bits.
+// Lane masks of the sixteen 4-bit values (one load instead of broadcast, AND and compare).
+struct LaneMasks {
+  alignas(32) std::int64_t m[16][4];
+  constexpr LaneMasks() : m{} {
+    for (int bits = 0; bits < 16; ++bits)
+      for (int l = 0; l < 4; ++l) m[bits][l] = (bits >> l) & 1 ? -1 : 0;
+  }
+};
+inline constexpr LaneMasks kLaneMasks{};
+
+// Lane mask of `bits` (0..15: movemask results of four lanes).
 TFSPH_AVX2 inline __m256d lane_mask(int bits) {
-  const __m256i bit = _mm256_set_epi64x(8, 4, 2, 1);
-  return _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), bit), bit));
+  return _mm256_castsi256_pd(_mm256_load_si256(reinterpret_cast<const __m256i*>(kLaneMasks.m[bits])));
 }
 
 // sum += v[l] for every set bit l, lowest first: the scalar loop's order. The other lanes add +0.0,
 // which leaves every sum unchanged except −0.0, and a sum that starts at +0.0 (or any value other
 // than −0.0) never becomes −0.0 (x + y = −0 only for x = y = −0 when rounding to nearest).
+TFSPH_AVX2 inline void add_masked_lanes(double& sum, __m256d v);
 TFSPH_AVX2 inline void add_lanes(double& sum, __m256d v, int bits) {
-  v = _mm256_blendv_pd(_mm256_setzero_pd(), v, lane_mask(bits));
+  add_masked_lanes(sum, _mm256_blendv_pd(_mm256_setzero_pd(), v, lane_mask(bits)));
+}
+
+// sum += v[0], v[1], v[2], v[3] in turn, for v already ±0.0 in the lanes to leave out.
+TFSPH_AVX2 inline void add_masked_lanes(double& sum, __m256d v) {
   const __m128d lo = _mm256_castpd256_pd128(v), hi = _mm256_extractf128_pd(v, 1);
   double s = sum;
   s += _mm_cvtsd_f64(lo);
@@ -173,6 +214,11 @@ inline bool& avx2_enabled() {
   return enabled;
 }
 inline bool have_avx2() { return false; }
+inline bool& avx512_enabled() {
+  static bool enabled = false;
+  return enabled;
+}
+inline bool have_avx512() { return false; }
 
 #endif
 

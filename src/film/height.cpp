@@ -11,9 +11,9 @@ namespace {
 
 #if TFSPH_FILM_SIMD
 // The candidates of one particle four at a time; returns how many it took (a multiple of 4).
-TFSPH_AVX2 size_t height_blocks(const double* x, const double* normal, const double* half_volume,
-                                std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
-                                double& sum) {
+TFSPH_BLOCK_BODY size_t height_blocks_body(const double* x, const double* normal, const double* half_volume,
+                                           std::span<const std::uint32_t> list, const simd::Centre& c,
+                                           const FilmKernels& kernel, double& sum) {
   const __m256d H = _mm256_set1_pd(kernel.H), coefficient = _mm256_set1_pd(kernel.quintic_coefficient);
   size_t k = 0;
   for (; k + 4 <= list.size(); k += 4) {
@@ -25,6 +25,21 @@ TFSPH_AVX2 size_t height_blocks(const double* x, const double* normal, const dou
     simd::add_lanes(sum, term, b.bits);
   }
   return k;
+}
+TFSPH_AVX2 size_t height_blocks_avx2(const double* x, const double* normal, const double* half_volume,
+                                     std::span<const std::uint32_t> list, const simd::Centre& c,
+                                     const FilmKernels& kernel, double& sum) {
+  return height_blocks_body(x, normal, half_volume, list, c, kernel, sum);
+}
+TFSPH_AVX512 size_t height_blocks_avx512(const double* x, const double* normal, const double* half_volume,
+                                         std::span<const std::uint32_t> list, const simd::Centre& c,
+                                         const FilmKernels& kernel, double& sum) {
+  return height_blocks_body(x, normal, half_volume, list, c, kernel, sum);
+}
+size_t height_blocks(const double* x, const double* normal, const double* half_volume,
+                     std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel, double& sum) {
+  return simd::have_avx512() ? height_blocks_avx512(x, normal, half_volume, list, c, kernel, sum)
+                             : height_blocks_avx2(x, normal, half_volume, list, c, kernel, sum);
 }
 #endif
 
@@ -45,6 +60,7 @@ void compute_numerical_height(size_t n_owned, const double* x, const double* nor
     if (vector) {
       simd::Centre c;
       simd::load_centre(xi, ni, rule.support, rule.min_normal_dot, c);
+      c.inside = simd::prefix_is_exact(neighbors, rule.support);
       list = list.subspan(height_blocks(x, normal, half_volume, list, c, kernel, sum));
     }
 #endif

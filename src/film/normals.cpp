@@ -15,8 +15,8 @@ namespace {
 // PlaneFitAccumulator::add for the candidates four at a time (film_simd.hpp): sums[0] = Σ w,
 // sums[1..3] = Σ w d, sums[4..9] = Σ (w d_a) d_b, each adding its terms in list order. Returns
 // how many candidates it took.
-TFSPH_AVX2 size_t plane_blocks(const double* x, const double* normal, std::span<const std::uint32_t> list,
-                               const simd::Centre& c, double support, double sums[12], size_t& count) {
+TFSPH_BLOCK_BODY size_t plane_blocks_body(const double* x, const double* normal, std::span<const std::uint32_t> list,
+                                          const simd::Centre& c, double support, double sums[12], size_t& count) {
   const __m256d H = _mm256_set1_pd(support), one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
   __m256d acc[3];
   for (int g = 0; g < 3; ++g) acc[g] = _mm256_loadu_pd(&sums[4 * g]);
@@ -24,10 +24,11 @@ TFSPH_AVX2 size_t plane_blocks(const double* x, const double* normal, std::span<
   for (; k + 4 <= list.size(); k += 4) {
     simd::Block b;
     if (!simd::film_block(x, normal, &list[k], c, b)) continue;
-    // Lanes that are not film neighbours get d = 0 and w = 0, so they add only zeros.
+    // Lanes that are not film neighbours get w = +0.0 (d is finite there), so they add only
+    // ±0.0, which changes no sum (none is ever −0.0: add_lanes in film_simd.hpp).
     const __m256d mask = simd::lane_mask(b.bits);
     __m256d d[3];
-    for (int q = 0; q < 3; ++q) d[q] = _mm256_blendv_pd(zero, _mm256_sub_pd(b.xj[q], c.x[q]), mask);
+    for (int q = 0; q < 3; ++q) d[q] = _mm256_sub_pd(b.xj[q], c.x[q]);
     const __m256d q = _mm256_div_pd(_mm256_sqrt_pd(simd::dot3(d, d)), H);
     __m256d w = _mm256_sub_pd(one, _mm256_mul_pd(_mm256_mul_pd(q, q), q));  // pca_weight
     w = _mm256_blendv_pd(zero, w, _mm256_and_pd(_mm256_cmp_pd(q, one, _CMP_LT_OQ), mask));
@@ -40,6 +41,19 @@ TFSPH_AVX2 size_t plane_blocks(const double* x, const double* normal, std::span<
   }
   for (int g = 0; g < 3; ++g) _mm256_storeu_pd(&sums[4 * g], acc[g]);
   return k;
+}
+TFSPH_AVX2 size_t plane_blocks_avx2(const double* x, const double* normal, std::span<const std::uint32_t> list,
+                                    const simd::Centre& c, double support, double sums[12], size_t& count) {
+  return plane_blocks_body(x, normal, list, c, support, sums, count);
+}
+TFSPH_AVX512 size_t plane_blocks_avx512(const double* x, const double* normal, std::span<const std::uint32_t> list,
+                                        const simd::Centre& c, double support, double sums[12], size_t& count) {
+  return plane_blocks_body(x, normal, list, c, support, sums, count);
+}
+size_t plane_blocks(const double* x, const double* normal, std::span<const std::uint32_t> list, const simd::Centre& c,
+                    double support, double sums[12], size_t& count) {
+  return simd::have_avx512() ? plane_blocks_avx512(x, normal, list, c, support, sums, count)
+                             : plane_blocks_avx2(x, normal, list, c, support, sums, count);
 }
 #endif
 
@@ -65,6 +79,7 @@ size_t compute_normals(size_t n_owned, const double* x, const NeighborList& neig
       size_t count = fit.count();
       simd::Centre c;
       simd::load_centre(xi, ni, rule.support, rule.min_normal_dot, c);
+      c.inside = simd::prefix_is_exact(neighbors, rule.support);
       list = list.subspan(plane_blocks(x, normal, list, c, rule.support, sums, count));
       fit = PlaneFitAccumulator::from_sums(count, sums[0], &sums[1], &sums[4]);
     }

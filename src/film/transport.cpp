@@ -12,13 +12,26 @@ namespace tfsph {
 namespace {
 
 #if TFSPH_FILM_SIMD
-// The candidates of particle i four at a time (film_simd.hpp); returns how many it took.
-TFSPH_AVX2 size_t diffusion_blocks(size_t i, const double* x, const double* normal, const double* area,
-                                   std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
-                                   std::span<const DiffusedField> fields, double* flux) {
+// The candidates of particle i four at a time (film_simd.hpp); returns how many it took. NF > 0:
+// exactly NF fields, their values and sums held in registers across the blocks (each sum still
+// adds its lane terms in list order); NF = 0: any number of fields.
+template <int NF>
+TFSPH_BLOCK_BODY size_t diffusion_blocks_n(size_t i, const double* x, const double* normal, const double* area,
+                                           std::span<const std::uint32_t> list, const simd::Centre& c,
+                                           const FilmKernels& kernel, std::span<const DiffusedField> fields,
+                                           double* flux) {
   const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
   const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), half = _mm256_set1_pd(0.5);
   const __m256d area_i = _mm256_set1_pd(area[i]);
+  constexpr int kHeld = NF > 0 ? NF : 1;
+  const double* value[kHeld];
+  __m256d value_i[kHeld];
+  double sum[kHeld];
+  for (int f = 0; f < NF; ++f) {
+    value[f] = fields[static_cast<size_t>(f)].value;
+    value_i[f] = _mm256_set1_pd(value[f][i]);
+    sum[f] = flux[f];
+  }
   size_t k = 0;
   for (; k + 4 <= list.size(); k += 4) {
     simd::Block b;
@@ -31,12 +44,48 @@ TFSPH_AVX2 size_t diffusion_blocks(size_t i, const double* x, const double* norm
     const __m256d weight_ji = simd::laplacian_weight(len_ji, H, slope, floor);
     const __m256d coupling = _mm256_mul_pd(_mm256_mul_pd(area_i, simd::gather(area, b.j)),
                                            _mm256_mul_pd(half, _mm256_add_pd(weight_ij, weight_ji)));
-    for (size_t f = 0; f < fields.size(); ++f) {
-      const __m256d vi = _mm256_set1_pd(fields[f].value[i]);
-      simd::add_lanes(flux[f], _mm256_mul_pd(coupling, _mm256_sub_pd(simd::gather(fields[f].value, b.j), vi)), b.bits);
+    if constexpr (NF > 0) {
+      const __m256d mask = simd::lane_mask(b.bits);
+      for (int f = 0; f < NF; ++f)
+        simd::add_masked_lanes(
+            sum[f], _mm256_and_pd(_mm256_mul_pd(coupling, _mm256_sub_pd(simd::gather(value[f], b.j), value_i[f])), mask));
+    } else {
+      for (size_t f = 0; f < fields.size(); ++f) {
+        const __m256d vi = _mm256_set1_pd(fields[f].value[i]);
+        simd::add_lanes(flux[f], _mm256_mul_pd(coupling, _mm256_sub_pd(simd::gather(fields[f].value, b.j), vi)), b.bits);
+      }
     }
   }
+  for (int f = 0; f < NF; ++f) flux[f] = sum[f];
   return k;
+}
+
+TFSPH_BLOCK_BODY size_t diffusion_blocks_body(size_t i, const double* x, const double* normal, const double* area,
+                                              std::span<const std::uint32_t> list, const simd::Centre& c,
+                                              const FilmKernels& kernel, std::span<const DiffusedField> fields,
+                                              double* flux) {
+  switch (fields.size()) {
+    case 1: return diffusion_blocks_n<1>(i, x, normal, area, list, c, kernel, fields, flux);
+    case 2: return diffusion_blocks_n<2>(i, x, normal, area, list, c, kernel, fields, flux);
+    default: return diffusion_blocks_n<0>(i, x, normal, area, list, c, kernel, fields, flux);
+  }
+}
+TFSPH_AVX2 size_t diffusion_blocks_avx2(size_t i, const double* x, const double* normal, const double* area,
+                                        std::span<const std::uint32_t> list, const simd::Centre& c,
+                                        const FilmKernels& kernel, std::span<const DiffusedField> fields, double* flux) {
+  return diffusion_blocks_body(i, x, normal, area, list, c, kernel, fields, flux);
+}
+TFSPH_AVX512 size_t diffusion_blocks_avx512(size_t i, const double* x, const double* normal, const double* area,
+                                            std::span<const std::uint32_t> list, const simd::Centre& c,
+                                            const FilmKernels& kernel, std::span<const DiffusedField> fields,
+                                            double* flux) {
+  return diffusion_blocks_body(i, x, normal, area, list, c, kernel, fields, flux);
+}
+size_t diffusion_blocks(size_t i, const double* x, const double* normal, const double* area,
+                        std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
+                        std::span<const DiffusedField> fields, double* flux) {
+  return simd::have_avx512() ? diffusion_blocks_avx512(i, x, normal, area, list, c, kernel, fields, flux)
+                             : diffusion_blocks_avx2(i, x, normal, area, list, c, kernel, fields, flux);
 }
 #endif
 
@@ -69,6 +118,7 @@ void diffuse_fields(size_t n_owned, const double* x, const double* normal, const
     if (vector) {
       simd::Centre c;
       simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
+      c.inside = simd::prefix_is_exact(neighbors, rule.support);
       list = list.subspan(diffusion_blocks(i, x, normal, area.data(), list, c, kernel, fields, flux.data()));
     }
 #endif

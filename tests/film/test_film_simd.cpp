@@ -83,17 +83,27 @@ Film make_film() {
   return f;
 }
 
-// Runs `pass` with the AVX2 loops on and off; the outputs must be equal bit for bit.
+// Runs `pass` with the vector loops in their AVX-512VL build (where the CPU has it), in their
+// AVX2 build and off; the outputs must be equal bit for bit.
 void expect_same_bits(const char* name, size_t size, const std::function<void(double*)>& pass) {
-  std::vector<double> vector_out(size, 0.0), scalar_out(size, 0.0);
+  std::vector<double> wide_out(size, 0.0), vector_out(size, 0.0), scalar_out(size, 0.0);
+  const bool avx512 = avx512_loops_allowed();
   simd::avx2_enabled() = true;
+  simd::avx512_enabled() = avx512;
+  pass(wide_out.data());
+  simd::avx512_enabled() = false;
   pass(vector_out.data());
   simd::avx2_enabled() = false;
   pass(scalar_out.data());
   simd::avx2_enabled() = true;
-  size_t differ = 0;
-  for (size_t k = 0; k < size; ++k) differ += std::memcmp(&vector_out[k], &scalar_out[k], sizeof(double)) != 0;
-  EXPECT_EQ(differ, 0u) << name << ": " << differ << " of " << size << " values differ";
+  simd::avx512_enabled() = avx512;
+  size_t differ = 0, differ_wide = 0;
+  for (size_t k = 0; k < size; ++k) {
+    differ += std::memcmp(&vector_out[k], &scalar_out[k], sizeof(double)) != 0;
+    differ_wide += std::memcmp(&wide_out[k], &scalar_out[k], sizeof(double)) != 0;
+  }
+  EXPECT_EQ(differ, 0u) << name << " (AVX2): " << differ << " of " << size << " values differ";
+  EXPECT_EQ(differ_wide, 0u) << name << " (AVX-512VL): " << differ_wide << " of " << size << " values differ";
   // Not all zero, so the comparison means something.
   size_t nonzero = 0;
   for (double v : scalar_out) nonzero += v != 0.0;
@@ -157,6 +167,16 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
   expect_same_bits("diffusion", 2 * n, [&](double* out) {
     // D dt large enough (updates of order the values) that a last-bit change in a flux shows.
     const DiffusedField fields[2] = {{f.surfactant.data(), 1.0, out}, {f.vorticity.data(), 2.0, out + n}};
+    diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, 1e-3, fields);
+  });
+  // One field and three fields take other block loops (the sums held in registers for one or two).
+  expect_same_bits("diffusion, one field", n, [&](double* out) {
+    const DiffusedField fields[1] = {{f.surfactant.data(), 1.0, out}};
+    diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, 1e-3, fields);
+  });
+  expect_same_bits("diffusion, three fields", 3 * n, [&](double* out) {
+    const DiffusedField fields[3] = {
+        {f.surfactant.data(), 1.0, out}, {f.vorticity.data(), 2.0, out + n}, {f.pressure.data(), 0.5, out + 2 * n}};
     diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, 1e-3, fields);
   });
   for (unsigned terms : {unsigned{kAllTangentialForces}, unsigned{kPressureForce}, unsigned{kMarangoniForce},
@@ -257,10 +277,12 @@ TEST(FilmSimd, ActivePrefixGivesTheSameBits) {
     expect_partitioned(f, full, f.list);
     for (const bool vector : {true, false}) {
       simd::avx2_enabled() = vector && __builtin_cpu_supports("avx2");
+      simd::avx512_enabled() = vector && avx512_loops_allowed();
       const std::vector<double> a = all_passes(f, full), b = all_passes(f, f.list);
       EXPECT_EQ(differing(a, b), 0u) << "step " << step << (vector ? " vector" : " scalar");
     }
     simd::avx2_enabled() = __builtin_cpu_supports("avx2");
+    simd::avx512_enabled() = avx512_loops_allowed();
   }
 }
 
