@@ -87,19 +87,8 @@ __attribute__((target("avx2"))) Check check_avx2(const double* x, const std::uin
   return check_scalar(x, c, k, count, p, xi, r2, r);
 }
 
-// 1 + the largest index (0 for none), eight at a time.
-__attribute__((target("avx2"))) std::uint32_t index_extent_avx2(const std::uint32_t* c, size_t count) {
-  std::uint32_t largest = 0;
-  for (size_t k = 0; k < count; ++k) largest = c[k] > largest ? c[k] : largest;
-  return count ? largest + 1 : 0;
-}
 #endif
 
-std::uint32_t index_extent_scalar(const std::uint32_t* c, size_t count) {
-  std::uint32_t largest = 0;
-  for (size_t k = 0; k < count; ++k) largest = c[k] > largest ? c[k] : largest;
-  return count ? largest + 1 : 0;
-}
 
 }  // namespace
 
@@ -152,12 +141,7 @@ void partition_active(NeighborList& list, const double* x, std::span<const std::
     std::copy(merged.begin(), merged.end(), c);
   }
   // The same indices as before, but the list may be new: cheaper here than in every pass.
-#if TFSPH_PREFIX_AVX2
-  list.index_extent = vector ? index_extent_avx2(list.index.data(), list.index.size())
-                             : index_extent_scalar(list.index.data(), list.index.size());
-#else
-  list.index_extent = index_extent_scalar(list.index.data(), list.index.size());
-#endif
+  list.index_extent = list.index.empty() ? 0 : largest_neighbor_index(list) + 1;
 }
 
 }  // namespace tfsph

@@ -63,4 +63,8 @@ struct NeighborList {
   }
 };
 
+// The largest entry of neighbors.index (0 for none); eight at a time in AVX2 where allowed (a
+// scalar scan of every candidate cost ~440 instructions per particle with SSE2 alone).
+std::uint32_t largest_neighbor_index(const NeighborList& neighbors);
+
 }  // namespace tfsph
