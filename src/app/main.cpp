@@ -3,7 +3,6 @@
 #include <petscsys.h>
 
 #include <cstring>
-#include <malloc.h>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "app/command_line.hpp"
 #include "app/simulation.hpp"
 #include "config/deck_schema.hpp"
+#include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 
@@ -85,13 +85,7 @@ int run_tfsph(const CommandLine& command_line) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // libsuperlu_dist (loaded with PETSc) turns off glibc's mmap for large blocks and heap trimming
-  // in its static initializer (mallopt(M_MMAP_MAX, 0), mallopt(M_TRIM_THRESHOLD, -1)), so every
-  // freed per-particle array (the scene copy, rebuild and step temporaries) stayed resident and
-  // the heap only grew: ~115 B per particle of peak memory. Restore glibc's defaults (blocks of
-  // 128 KiB and more are mapped and returned on free). Allocation only, results unchanged.
-  mallopt(M_MMAP_MAX, 65536);
-  mallopt(M_TRIM_THRESHOLD, 128 * 1024);
+  configure_allocator();  // before MPI and PETSc allocate (core/allocator.hpp says why)
   CommandLine command_line;
   int exit_code = kExitOk;
   std::string usage_problem;

@@ -10,6 +10,7 @@
 #include <sys/resource.h>
 
 #include "app/signals.hpp"
+#include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "io/checkpoint.hpp"
@@ -236,6 +237,10 @@ int Simulation::run() {
                    deck_.string("scene.type").c_str(), size_, size_ == 1 ? "" : "s", output_dir_.c_str()));
   if (command_line_.restart) restart_from(*command_line_.restart);
   else start_fresh();
+  // The set-up's small temporaries (e.g. the vortex seeding's id map, ~40 B per particle of heap
+  // nodes, or a checkpoint's read buffers) sit below later allocations and stay resident: give
+  // their pages back, so the steps' temporaries do not stack on them (peak memory per particle).
+  release_free_memory();
 
   if (deck_.boolean("output.frames")) {
     FrameSettings frame_settings;

@@ -1,7 +1,5 @@
 #include "scenes/film_scene.hpp"
 
-#include <malloc.h>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -201,10 +199,6 @@ class FilmScenePhysics final : public Physics {
     options.spacing = scene_.spacing;
     if (scene_.closed && solver_.params().closed_bubble) options.bubbles.push_back(BubbleInfo{scene_.centre});
     solver_.setup(context, options);
-    // The set-up's small temporaries (e.g. the vortex seeding's id map, ~40 B per particle of
-    // heap nodes) sit below later allocations and stay resident: give their pages back now, so
-    // the steps' temporaries do not stack on them (the peak memory per particle).
-    malloc_trim(0);
   }
 
   void begin_step(StepContext& context, double time, std::uint64_t) override { solver_.begin_step(context, time); }
