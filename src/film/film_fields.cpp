@@ -61,7 +61,7 @@ const std::vector<ComputedEntry>& film_computed_table() {
 FieldCompute compute_thickness_nm(FieldId h_adv) {
   return [h_adv](const ParticleSet& p, size_t first, size_t count, double* out) {
     const double* a = p.data(h_adv) + first;
-    for (size_t i = 0; i < count; ++i) out[i] = 2.0 * a[i] * 1e9;
+    for (size_t i = 0; i < count; ++i) out[i] = thickness_nm_of(a[i]);
   };
 }
 

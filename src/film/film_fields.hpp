@@ -44,4 +44,8 @@ FilmFields declare_film_fields(FieldRegistry& registry);
 // Look the film fields up in a registry that has them (tfsph::Error naming a missing one).
 FilmFields find_film_fields(const FieldRegistry& registry);
 
+// The output field thickness_nm: the whole film thickness 2 ĥ in nanometres (also what a film
+// particle that becomes a bulk particle keeps as its colour thickness).
+inline double thickness_nm_of(double h_adv) { return 2.0 * h_adv * 1e9; }
+
 }  // namespace tfsph

@@ -249,7 +249,7 @@ void attach_film_colour(FieldRegistry& registry, const ColourTable& table) {
   registry.set_compute(colour, [h_adv, &table](const ParticleSet& p, size_t first, size_t count, double* out) {
     const double* a = p.data(h_adv) + first;
     for (size_t i = 0; i < count; ++i) {
-      const std::array<double, 3> c = table.lookup(2.0 * a[i] * 1e9);  // thickness_nm, as its compute
+      const std::array<double, 3> c = table.lookup(thickness_nm_of(a[i]));
       out[3 * i] = c[0];
       out[3 * i + 1] = c[1];
       out[3 * i + 2] = c[2];

@@ -65,4 +65,27 @@ for name in ["deck.resolved.yaml", "run.log", "diagnostics.csv", "frames/frames.
 rows = open(os.path.join(outdir, "diagnostics.csv")).read().strip().splitlines()
 t.check(len(rows) == 1 + 4, f"diagnostics.csv has a header and 4 frame rows, got {len(rows)}", "\n".join(rows))
 t.check("frame" in open(os.path.join(outdir, "run.log")).read(), "run.log holds the progress table")
+
+# A film run: the computed output fields (not stored per particle, made while a frame is written)
+# appear in the frames with the values of their definitions. float64 frames, so the comparison is
+# exact: thickness_nm = 2.0 * h_adv * 1e9 and area = half_volume / h, the same operations in the
+# same order as film/film_fields.cpp; colour is display sRGB in [0, 1] and varies with the thickness.
+import h5py  # noqa: E402
+import numpy  # noqa: E402
+
+film_out = os.path.join(work, "film")
+rc, out, err, _ = run(np, [os.path.join(SOURCE_DIR, "input", "oscillating_bubble.yaml"), "-set", "scene.film_particles=600",
+                           "-set", "run.max_steps=3", "-set", "output.precision=float64", "-set", f"run.output_dir={film_out}"])
+t.check(rc == 0, "film run exits 0", out + err)
+with h5py.File(os.path.join(film_out, "frames", "frame_000000.h5"), "r") as f:
+    g = f["film"]
+    t.check(all(name in g for name in ["thickness_nm", "colour", "area", "h_adv", "half_volume", "h"]),
+            f"film frame holds the computed fields, has {sorted(g.keys())}")
+    if all(name in g for name in ["thickness_nm", "colour", "area", "h_adv", "half_volume", "h"]):
+        t.check(numpy.array_equal(g["thickness_nm"][...], 2.0 * g["h_adv"][...] * 1e9), "thickness_nm = 2 h_adv in nm, exactly")
+        t.check(numpy.array_equal(g["area"][...], g["half_volume"][...] / g["h"][...]), "area = V/h, exactly")
+        colour = g["colour"][...]
+        t.check(colour.shape == (len(g["h"]), 3) and colour.min() >= 0.0 and colour.max() <= 1.0,
+                f"colour is N x 3 in [0, 1], shape {colour.shape}")
+        t.check(numpy.ptp(colour, axis=0).max() > 0.01, "colour varies over the film (Perlin/thickness variation)")
 t.finish()
