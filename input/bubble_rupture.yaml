@@ -4,9 +4,12 @@
 # (FilmSolver::open_bubbles), and the hole's edge retracts; particles whose |2κ_c| exceeds κ0 or
 # that lose their film neighbours follow into the bulk, and so do the hole's edge particles at
 # random (transitions.edge_erosion_speed), so the torn film becomes bulk that its surface tension
-# draws into filaments and droplets. Taylor–Culick predicts an edge speed
+# draws into elongated clumps, a few threads and droplets. Taylor–Culick predicts an edge speed v_TC =
 # √(2γ0/(ρ·2h0)) = 0.2 m/s (docs/validation/rupture.md; film.edge_tension adds the free-edge
-# pull the paper's model lacks; Perlin noise makes the film uneven). Measure:
+# pull the paper's model lacks; Perlin noise makes the film uneven).
+# NOT Taylor–Culick: with the erosion the edge moves at 1.8–2.5 v_TC (retraction plus erosion);
+# -set transitions.edge_erosion_speed=0 turns it off and recovers the earlier 0.46–0.66 v_TC
+# (4000 particles; 0.50–0.66 v_TC at 10,000; docs/validation/rupture.md). Measure:
 #   /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture --refit
 #   /usr/bin/python3 tools/rupture_structures.py out/bubble_rupture   (filaments and droplets)
 #   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 1212 steps: 6.5 min at 1 rank, 11 min wall at 2 ranks on a shared 2-core machine)
@@ -58,7 +61,11 @@ bulk:
   # carries 2m = 2ρh0·4πR²/N = 1.57e-7 kg, which fills one bulk lattice cell of 12.7 mm at
   # 0.0767 kg/m³. With 1000 kg/m³ the fragments' cohesion (∝ 1/(ρ0 ρ)) vanishes and they fly apart singly.
   density: 0.0767           # kg/m³
-  sound_speed: 1.0          # m/s: ≥ 1.5× the fastest flow (the eroded edge moves at ~0.5 m/s)
+  # Sound speed: NOT above the fastest flow. The freshly eroded bulk is pulled by the tension of
+  # its sheet to p99 speeds of 0.5–1.2 m/s (frame maxima ~1.2 m/s, up to 1.7 m/s), so the bulk is
+  # locally transonic; c = 2 m/s only raises those speeds (they scale with ρ0c², the tensile
+  # pressure) at 2.4× the steps (docs/validation/rupture.md, "The torn film").
+  sound_speed: 1.0          # m/s
   # A sheet of bulk one particle thick has a density deficit; with negative pressures kept
   # (no clamp, like the authors' state equation (n/n0)^5 − 1 ≥ −1) it pulls itself into threads
   # and drops; clamped, a torn patch only contracts as a whole (docs/validation/rupture.md).
@@ -81,10 +88,12 @@ transitions:
   # 163 rim particles by 1.6 s).
   max_thickness_ratio: 1.25
   # The torn film (a tfsph addition): a free-edge particle (the film.edge_tension detector) goes to
-  # the bulk at the rate v_e/ℓ, so the hole's edge is consumed at v_e on average, particle by
-  # particle at random times. 1 m/s (5 v_TC) opens the bubble within the run into a web of
-  # filaments and droplets; at v_TC = 0.2 m/s the bulk gathers into a ring of arcs around the hole
-  # (docs/validation/rupture.md, "The torn film"). 0: off.
+  # the bulk at the rate w v_e/ℓ, particle by particle at random times. v_e is a rate scale, not
+  # the front speed: a straight edge's front moves at 0.8–0.9 v_e on a static lattice, and in this
+  # run the eroded front moves at ≈ 0.5 v_e relative to the film (eroded area per time / hole
+  # perimeter), so 1 m/s is ≈ 2.5 v_TC of erosion. It opens the bubble within the run into bulk
+  # clusters (mostly thick elongated clumps, a few threads, tens of droplets); at v_e = 0.2 m/s the
+  # bulk gathers into a ring of arcs around the hole (docs/validation/rupture.md, "The torn film"). 0: off.
   edge_erosion_speed: 1.0   # m/s
   puncture:
     time: 0.05              # s

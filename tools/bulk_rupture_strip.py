@@ -11,8 +11,8 @@ droplets are seen leaving the rim.
       [--view 1,0,0] [--up 0,0,1] [--section 0.04] [--structures]
 
 --structures colours the bulk particles by the cluster they belong to (tools/rupture_structures.py,
-linking 1.5 bulk spacings): filaments orange-red, droplets light blue, single particles grey; the
-panel title then gives the counts.
+linking 1.5 bulk spacings): filaments orange-red, sheets (long clusters that are not threads)
+green, droplets light blue, single particles grey; the panel title then gives the counts.
 """
 import argparse
 import glob
@@ -74,8 +74,8 @@ def main():
             c = np.tile([0.55, 0.72, 0.95], (len(bulk), 1))
             counts = {}
             if len(bulk):
-                labels = rs.clusters(bulk, 1.5 * spacing)[0]
-                for lab, st in zip(np.unique(labels), rs.structures(bulk, 1.5 * spacing, spacing)):
+                labels, found = rs.classify(bulk, 1.5 * spacing, spacing)  # one clustering
+                for lab, st in zip(np.unique(labels), found):
                     c[labels == lab] = palette[st["kind"]]
                     counts[st["kind"]] = counts.get(st["kind"], 0) + 1
             kinds[t] = (c, counts)
@@ -113,7 +113,7 @@ def main():
                 f"side, slab |y| < {100 * args.section:.0f} cm"
             if args.structures and row == (1 if rows == 2 else 0):
                 n = kinds[t][1]
-                label += f"\n{n.get('filament', 0)} filaments, {n.get('droplet', 0)} droplets"
+                label += f"\n{n.get('filament', 0)} filaments, {n.get('droplet', 0)} droplets, {n.get('sheet', 0)} sheets"
             ax.set_title(label, color="w", fontsize=9)
     fig.tight_layout()
     fig.savefig(args.output, dpi=110, facecolor=fig.get_facecolor())

@@ -7,11 +7,18 @@ cluster of N particles:
   - L: its geodesic length, the longest shortest path through the linking graph (edges weighted
     by distance; two Dijkstra sweeps), which follows a curved thread where a principal axis
     measures only the chord;
-  - on_path: the fraction of its particles within one linking length of that path's particles.
-A **filament** is a cluster with L ≥ 5 Δx_b that follows a curve, on_path ≥ 0.5 (a thread, straight
-or curved, ~1; a closed loop 0.5–0.7); a long cluster with on_path < 0.5 is a **sheet** (a patch or
-network of threads); every other cluster of ≥ 2 particles is a **droplet**; single particles are
-counted apart ("singles").
+  - slenderness N Δx_b / L: particles per length (a thread one particle wide at spacing Δx_b has
+    ~1, a ribbon k wide ~k; a square k × k sheet ~k/√2, a compact blob or a shell much more);
+  - spread: the 90th percentile of the members' distances from that path (the polyline), in Δx_b
+    (a thread ~0, a 3-wide ribbon ≤ 2; a branch off the path, a closed ring or a patch across the
+    path more).
+A **filament** is a cluster with L ≥ 5 Δx_b, slenderness ≤ 4 and spread ≤ 2.5 Δx_b: long, at most a
+few particles thick, and following its path (straight or curved). A long cluster that fails
+either test is a **sheet** (a patch, a blob, a shell or a connected network); every other cluster
+of ≥ 2 particles is a **droplet**; single particles are counted apart ("singles").
+tests/transitions/test_rupture_structures.py checks the classes on synthetic shapes (a thread, a
+curved thread, a 3-wide ribbon: filaments; a cube, a ball, a flat 6 × 6 sheet, a hollow shell, a
+Y of three threads: not). A closed ring fails the spread test and counts as a sheet.
 With --film the film is clustered too (linking 1.5 film spacings): pieces other than the largest
 are "detached film".
 
@@ -82,40 +89,64 @@ def geodesic_path(graph):
     return float(d1[b]), np.array(path)
 
 
-def structures(x, link, spacing):
-    """One dict per cluster of x: n, length L (geodesic), on_path (fraction of the members within
-    one linking length of the geodesic path), width (mean distance of the members from the
-    path's nodes), pca_ratio, kind."""
-    from scipy.spatial import cKDTree
+def path_distances(p, path_points):
+    """Distance of each point of p from the polyline through path_points (segments, or the one
+    point of a one-node path)."""
+    if len(path_points) == 1:
+        return np.linalg.norm(p - path_points[0], axis=1)
+    a, b = path_points[:-1], path_points[1:]
+    ab = b - a
+    best = np.full(len(p), np.inf)
+    for k in range(len(a)):  # paths are short (tens of nodes): a loop over segments is cheap
+        denom = max(float(ab[k] @ ab[k]), 1e-300)
+        s = np.clip((p - a[k]) @ ab[k] / denom, 0.0, 1.0)
+        best = np.minimum(best, np.linalg.norm(p - (a[k] + s[:, None] * ab[k]), axis=1))
+    return best
 
+
+# Filament thresholds (module constants, so the test and the docs use the same numbers).
+MIN_LENGTH = 5.0       # L ≥ 5 Δx_b
+MAX_SLENDERNESS = 4.0  # N Δx_b / L ≤ 4
+MAX_SPREAD = 2.5       # 90th percentile distance from the path ≤ 2.5 Δx_b (a 3-wide ribbon 2, a 4-wide 3)
+
+
+def classify(x, link, spacing):
+    """(labels, one dict per cluster in label order): n, length L (geodesic), slenderness
+    n Δx_b / L, spread (90th-percentile distance from the path, in Δx_b), on_path (fraction
+    within one linking length of the path), pca_ratio, kind."""
     if len(x) == 0:
-        return []
+        return np.zeros(0, dtype=int), []
     labels, graph, _ = clusters(x, link)
     out = []
     for lab in np.unique(labels):
         members = np.flatnonzero(labels == lab)
         n = len(members)
         if n == 1:
-            out.append(dict(n=1, length=0.0, on_path=1.0, width=0.0, pca_ratio=1.0, kind="single"))
+            out.append(dict(n=1, length=0.0, slenderness=0.0, spread=0.0, on_path=1.0, pca_ratio=1.0, kind="single"))
             continue
         p = x[members]
         c = p - p.mean(axis=0)
         w = np.linalg.eigvalsh(c.T @ c / n)
         pca_ratio = float(np.sqrt(w[-1] / max(w[-2], 1e-30)))
         length, path = geodesic_path(graph[members][:, members])
-        dist, _ = cKDTree(p[path]).query(p)
+        dist = path_distances(p, p[path[::-1]])
         on_path = float(np.mean(dist <= link))
-        width = float(np.mean(dist))
-        # A filament follows a curve: long (L >= 5 Δx_b) and at least half of its particles
-        # within one linking length of its longest path (a straight or curved thread ~1, a closed
-        # loop ~0.5–0.7; a sheet or a compact drop of that length much less). Long clusters that
-        # fail the curve test are networks or sheets; short ones are droplets.
-        if length >= 5.0 * spacing:
-            kind = "filament" if on_path >= 0.5 else "sheet"
+        spread = float(np.percentile(dist, 90)) / spacing
+        slenderness = n * spacing / max(length, 1e-300)
+        # A filament: long, a few particles thick (particles per length) and close to its path
+        # (the spread catches a flat patch or a fold across the path that the count alone might pass).
+        if length >= MIN_LENGTH * spacing:
+            kind = "filament" if slenderness <= MAX_SLENDERNESS and spread <= MAX_SPREAD else "sheet"
         else:
             kind = "droplet"
-        out.append(dict(n=n, length=length, on_path=on_path, width=width, pca_ratio=pca_ratio, kind=kind))
-    return out
+        out.append(dict(n=n, length=length, slenderness=slenderness, spread=spread, on_path=on_path,
+                        pca_ratio=pca_ratio, kind=kind))
+    return labels, out
+
+
+def structures(x, link, spacing):
+    """One dict per cluster of x (see classify)."""
+    return classify(x, link, spacing)[1]
 
 
 def load(path):
@@ -146,7 +177,8 @@ def main():
     frames = sorted(glob.glob(os.path.join(args.out, "frames", "frame_*.h5")))
     frames = frames[:: args.every] + ([frames[-1]] if (len(frames) - 1) % args.every else [])
     rows = []
-    print(f"# link {link*1e3:.1f} mm ({args.link} x bulk spacing {spacing*1e3:.1f} mm); filament: L >= {5*spacing*1e3:.0f} mm, on_path >= 0.5")
+    print(f"# link {link*1e3:.1f} mm ({args.link} x bulk spacing {spacing*1e3:.1f} mm); filament: L >= {MIN_LENGTH*spacing*1e3:.0f} mm, "
+          f"n dx_b / L <= {MAX_SLENDERNESS}, p90 distance from the path <= {MAX_SPREAD} dx_b")
     print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film")
     for path in frames:
         t, xf, xb = load(path)
@@ -177,14 +209,14 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         t = [r["t"] for r in rows]
-        fig, ax = plt.subplots(figsize=(6, 3.5))
+        fig, ax = plt.subplots(figsize=(8, 3.5))
         ax.plot(t, [r["filaments"] for r in rows], "o-", label="filaments")
         ax.plot(t, [r["droplets"] for r in rows], "s-", label="droplets (≥ 2 particles)")
         ax.plot(t, [r["singles"] for r in rows], "^-", label="single bulk particles")
-        ax.plot(t, [r["sheets"] for r in rows], "d-", label="sheets / networks")
+        ax.plot(t, [r["sheets"] for r in rows], "d-", label="long non-threads (clumps, sheets, networks)")
         ax.set_xlabel("t [s]")
         ax.set_ylabel("count")
-        ax.legend()
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
         ax.grid(alpha=0.3)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=110)

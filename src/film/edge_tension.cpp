@@ -48,6 +48,11 @@ double straight_edge_offset(double kernel_radius) {
   return my / (c * H);
 }
 
+double edge_weight(double offset, double straight_edge_offset, double threshold) {
+  return threshold < 1.0 ? std::clamp((offset / straight_edge_offset - threshold) / (1.0 - threshold), 0.0, 1.0)
+                         : (offset >= straight_edge_offset ? 1.0 : 0.0);
+}
+
 void edge_offset(size_t n_owned, const double* x, const double* normal, const double* half_volume, const double* h,
                  const NeighborList& neighbors, const FilmNeighborRule& rule, double* offset) {
   for (size_t i = 0; i < n_owned; ++i) {
@@ -65,8 +70,7 @@ void add_edge_tension(size_t n_owned, const double* x, const double* normal, con
     if (boundary[i] != 0.0) continue;
     double d[3];
     const double e = offset_at(i, x, normal, half_volume, h, neighbors, rule, d);
-    const double w = threshold < 1.0 ? std::clamp((e / e_edge - threshold) / (1.0 - threshold), 0.0, 1.0)
-                                     : (e >= e_edge ? 1.0 : 0.0);
+    const double w = edge_weight(e, e_edge, threshold);
     if (w == 0.0) continue;
     // a = 2γ ℓ w / (2m), ℓ = √(V/h).
     const double scale = gamma[i] * std::sqrt(half_volume[i] / h[i]) * w / mass[i];

@@ -35,4 +35,9 @@ void edge_offset(size_t n_owned, const double* x, const double* normal, const do
 // e on the outer row of a straight edge of a square lattice with H = kernel_radius spacings.
 double straight_edge_offset(double kernel_radius);
 
+// The edge weight w = clamp((e/e_edge − t)/(1 − t), 0, 1), t = film.edge_threshold (t ≥ 1: a
+// step, 1 from e_edge on). The one definition: the edge tension and the edge erosion
+// (transitions/transitions.hpp) see the same edge.
+double edge_weight(double offset, double straight_edge_offset, double threshold);
+
 }  // namespace tfsph

@@ -42,6 +42,11 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
     throw Error(deck.origin("transitions.max_thickness_ratio") + ": transitions.max_thickness_ratio (" +
                 std::to_string(p.max_thickness_ratio) +
                 ") must be 0 (off) or > 1: a ratio <= 1 sends the film's average particle to the bulk, and then the next");
+  // The erosion is a film → bulk criterion: with that direction off it would silently do nothing.
+  if (p.edge_erosion_speed > 0.0 && !p.film_to_bulk)
+    throw Error(deck.origin("transitions.edge_erosion_speed") + ": transitions.edge_erosion_speed (" +
+                std::to_string(p.edge_erosion_speed) +
+                " m/s) needs transitions.film_to_bulk: true (the eroded particles go to the bulk); set it to 0 or enable film_to_bulk");
   if (p.merge_distance > p.merge_radius)
     throw Error(deck.origin("transitions.merge_distance") + ": transitions.merge_distance (" +
                 std::to_string(p.merge_distance) + " bulk spacings) exceeds transitions.merge_radius (" +
@@ -75,12 +80,6 @@ void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, co
     }
     if (count < min_neighbors) out[i] = 1;
   }
-}
-
-double edge_weight(double offset, double straight_edge_offset, double threshold) {
-  // The weight of the edge tension (film/edge_tension.cpp), so both see the same edge.
-  return threshold < 1.0 ? std::clamp((offset / straight_edge_offset - threshold) / (1.0 - threshold), 0.0, 1.0)
-                         : (offset >= straight_edge_offset ? 1.0 : 0.0);
 }
 
 void mark_edge_erosion(size_t n_owned, const std::uint64_t* ids, const double* offset, const double* half_volume,

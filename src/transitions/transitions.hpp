@@ -23,12 +23,17 @@
 //
 // Edge erosion (transitions.edge_erosion_speed v_e > 0; a tfsph addition, docs/validation/rupture.md):
 // an owned non-rim film particle with edge weight w_i > 0 (the free-edge detector of
-// film/edge_tension.hpp: offset e_i, w = clamp((e/e_edge − t)/(1 − t), 0, 1), t = film.edge_threshold)
-// goes to the bulk with probability 1 − exp(−w_i v_e Δt/ℓ_i), ℓ_i = √(V_i/h_i) its width, so a free
-// edge is consumed at v_e on average (a row of width ℓ in ℓ/v_e), particle by particle at random
-// times: the edge frays, and the film it leaves behind is bulk (the paper's Fig. 5, where the film
-// near the hole turns into 3D particles that the bulk solver draws into filaments). The draw is
-// CounterRandom(run.seed) keyed (id, step, kTransition), so the same on any rank count.
+// film/edge_tension.hpp: offset e_i, w = edge_weight(e_i) = clamp((e/e_edge − t)/(1 − t), 0, 1),
+// t = film.edge_threshold) goes to the bulk with probability 1 − exp(−w_i v_e Δt/ℓ_i), ℓ_i =
+// √(V_i/h_i) its width, particle by particle at random times: the edge frays, and the film it
+// leaves behind is bulk (the paper's Fig. 5, where the film near the hole turns into 3D particles
+// that the bulk solver draws into filaments). v_e is a rate scale (an exposed edge particle
+// leaves at the rate w v_e/ℓ), not the front speed: the particle behind a departed one has w ≈ 0
+// until its neighbourhood empties, so a straight edge's front moves slower, measured on a static
+// strip with the offsets recomputed every step 0.8–0.9 v_e (square and hexagonal lattices, v_e Δt/ℓ
+// = 0.05; 0.65–0.75 v_e at 0.5; test EdgeErosionFrontSpeedOnAStrip), and about 0.5 v_e on the
+// deck's lumpy, retracting edge (docs/validation/rupture.md). The draw is CounterRandom(run.seed)
+// keyed (id, step, kTransition), so the same on any rank count. v_e > 0 needs film_to_bulk.
 //
 // Both directions keep mass and momentum exactly: 2m and m_b/2 are exact in binary floating point.
 // Decisions are gather-only functions of the state (neighbour lists in ascending id), so the set
@@ -83,9 +88,6 @@ void mark_film_to_bulk(size_t n_owned, const double* x, const double* normal, co
                        double curvature_threshold, int min_neighbors, std::vector<char>& out,
                        const double* h = nullptr, double max_half_thickness = 0.0);
 
-// Edge weight of film/edge_tension.hpp: w = clamp((e/e_edge − t)/(1 − t), 0, 1) (t ≥ 1: a step at e_edge).
-double edge_weight(double offset, double straight_edge_offset, double threshold);
-
 // The edge-erosion draw: out[i] = 1 when u_i < 1 − exp(−w_i v_e Δt/ℓ_i), ℓ_i = √(V_i/h_i), w_i =
 // edge_weight(offset[i]), u_i = random.uniform(ids[i], step, kTransition); rim particles
 // (boundary != 0) and w_i = 0 never. Leaves out[i] as it is otherwise (it adds to other criteria).
@@ -124,11 +126,11 @@ CoupledTotals coupled_totals(StepContext& context, const FilmSolver& film, const
 // Collective. Runs the transitions once (and the puncture when `puncture_now`). When any particle
 // moved, both species are rebuilt (particles_changed) and the derived fields recomputed: the film's
 // h (FilmSolver::restore) and the bulk's ρ, p, n (BulkSolver::restore). `before`/`after`, when
-// given, receive the totals just before and just after the move (h of the transfer time), for the
+// not null, receive the totals just before and just after the move (h of the transfer time), for the
 // conservation diagnostics. `dt` and `step` are the step's (the edge erosion's rate and random
 // key; a positive edge_erosion_speed with dt <= 0 is an error).
 TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSolver& bulk, const TransitionParams& params,
-                                 double skin_fraction, bool puncture_now, CoupledTotals* before = nullptr,
-                                 CoupledTotals* after = nullptr, double dt = 0.0, std::uint64_t step = 0);
+                                 double skin_fraction, bool puncture_now, CoupledTotals* before, CoupledTotals* after,
+                                 double dt, std::uint64_t step);
 
 }  // namespace tfsph

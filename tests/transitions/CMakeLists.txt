@@ -9,3 +9,6 @@ foreach(scenario marangoni rupture rupture_rim rupture_erosion restart dripping)
   set_tests_properties(transitions_${scenario} PROPERTIES TIMEOUT 300 PROCESSORS 2
     ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
 endforeach()
+# tools/rupture_structures.py (the filament / droplet classifier of docs/validation/rupture.md) on synthetic shapes.
+add_test(NAME transitions_rupture_structures_tool
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rupture_structures.py)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -111,6 +112,25 @@ TEST(TransitionRules, RelativeThicknessLimitIsRTimesTheMeanAndNeedsRAboveOne) {
   }
 }
 
+TEST(TransitionRules, EdgeErosionNeedsFilmToBulk) {
+  // The erosion sends film particles to the bulk: with film_to_bulk off it would silently do
+  // nothing, so that is an error naming the key and its line; v_e = 0 with it off is fine.
+  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
+  EXPECT_NO_THROW(transition_params_from_deck(
+      Deck::from_text(head + "  film_to_bulk: true\n  edge_erosion_speed: 1.0\n", "t.yaml")));
+  EXPECT_NO_THROW(transition_params_from_deck(
+      Deck::from_text(head + "  film_to_bulk: false\n  edge_erosion_speed: 0\n", "t.yaml")));
+  try {
+    transition_params_from_deck(Deck::from_text(head + "  film_to_bulk: false\n  edge_erosion_speed: 1.0\n", "t.yaml"));
+    ADD_FAILURE() << "accepted edge_erosion_speed > 0 with film_to_bulk false";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("t.yaml:6"), std::string::npos) << m;
+    EXPECT_NE(m.find("transitions.edge_erosion_speed"), std::string::npos) << m;
+    EXPECT_NE(m.find("film_to_bulk"), std::string::npos) << m;
+  }
+}
+
 TEST(TransitionRules, MergeTakesTheNearestWithTiesToTheLowerId) {
   // Film particles (local index = position in the list): ids 9, 4, 7 at x = -1, +1, +0.5.
   std::vector<double> xf = {-1, 0, 0, 1, 0, 0, 0.5, 0, 0};
@@ -202,19 +222,19 @@ TEST(TransitionRules, EdgeErosionTakesTheFreeEdgeAtTheGivenSpeedAndNotAFilmAtRes
   EXPECT_EQ(edge_weight(e_edge, e_edge, t_edge), 1.0);
   EXPECT_EQ(edge_weight(0.5 * e_edge, e_edge, t_edge), 0.0);
   EXPECT_DOUBLE_EQ(edge_weight(0.75 * e_edge, e_edge, t_edge), 0.5);
-  // (2) A closed bubble at rest has no edge: no particle leaves in 2000 steps at a rate that would
-  // take an edge row (w = 1) in 5 steps (v_e dt/ℓ = 0.2, p = 0.18 per step).
+  // (2) A closed bubble at rest has no edge: every offset is below t·e_edge, so w = 0 and, by
+  // the rule, no particle can leave at any rate or step; one step at a rate that would take an
+  // edge row (w = 1) in 5 steps (v_e dt/ℓ = 0.2, p = 0.18) confirms it.
   const Sheet ball = sphere(4000, 0.5, h0);
   double e_max = 0.0;
   for (double e : ball.e) e_max = std::max(e_max, e);
   EXPECT_LT(e_max, t_edge * e_edge) << "the sphere's largest offset must be below the edge threshold";
-  const double ell = std::sqrt(ball.V[0] / ball.h[0]);
-  const double dt = 0.2 * ell / 0.2;  // v_e = 0.2 m/s
-  for (std::uint64_t step = 0; step < 2000; ++step) {
+  {
+    const double ell = std::sqrt(ball.V[0] / ball.h[0]);
     std::vector<char> out(ball.V.size(), 0);
     mark_edge_erosion(ball.V.size(), ball.ids.data(), ball.e.data(), ball.V.data(), ball.h.data(), ball.b.data(), e_edge,
-                      t_edge, 0.2, dt, step, random, out);
-    ASSERT_EQ(std::count(out.begin(), out.end(), 1), 0) << "step " << step;
+                      t_edge, 0.2, 0.2 * ell / 0.2, 0, random, out);
+    EXPECT_EQ(std::count(out.begin(), out.end(), 1), 0);
   }
   // (3) A flat sheet with free edges: only the outer row (w = 1 on a straight edge; the second
   // row's offset is 0.024/0.118 = 0.2 e_edge < t) ever leaves, and it leaves at the rate v_e/ℓ.
@@ -238,8 +258,12 @@ TEST(TransitionRules, EdgeErosionTakesTheFreeEdgeAtTheGivenSpeedAndNotAFilmAtRes
       const size_t k = static_cast<size_t>(j * nx + i);
       const bool edge_row = (j == 0 || j == ny - 1 || i == 0 || i == nx - 1);
       const bool corner_zone = (i < 4 || i > nx - 5) && (j < 4 || j > ny - 5);
-      if (!edge_row && !corner_zone) EXPECT_EQ(left[k], 0) << i << "," << j;  // rows inside: w = 0
-      if (rim[k] != 0.0) EXPECT_EQ(left[k], 0);
+      if (!edge_row && !corner_zone) {
+        EXPECT_EQ(left[k], 0) << i << "," << j;  // rows inside: w = 0
+      }
+      if (rim[k] != 0.0) {
+        EXPECT_EQ(left[k], 0);
+      }
       // Count the straight parts of the y = 0 and y = ny−1 rows, w = 1 exactly there.
       if ((j == 0 || j == ny - 1) && i >= 5 && i < nx - 5 && rim[k] == 0.0) {
         ASSERT_NEAR(edge_weight(sheet.e[k], e_edge, t_edge), 1.0, 1e-12);
@@ -279,6 +303,128 @@ TEST(TransitionRules, EdgeErosionTakesTheFreeEdgeAtTheGivenSpeedAndNotAFilmAtRes
   mark_edge_erosion(N, sheet.ids.data(), sheet.e.data(), sheet.V.data(), sheet.h.data(), rim.data(), e_edge, t_edge, v,
                     0.0, 0, random, out);
   EXPECT_EQ(std::count(out.begin(), out.end(), 1), 0);
+}
+
+// The probability law on synthetic offsets, one step over many particles: p = 1 − exp(−w λΔt)
+// with λ = v_e/ℓ. Sensitivity: N = 20000 draws, so 5σ of the count is 5√((1 − p)/(Np)) of N p:
+// 2.7% at p = 0.632, 4.4% at 0.393, 11% at 0.095, 16% at 0.049; the alternatives differ by more: a
+// linear law w λΔt gives 1.0 instead of 0.632 at λΔt = 1 (+58%) and 0.5 instead of 0.393 at
+// w = 0.5 (+27%); w ignored gives 0.632 instead of 0.393 (+61%) and 0.095 instead of 0.049
+// (+95%); w applied outside the exponential, w(1 − e^−λΔt), gives 0.316 instead of 0.393 (−20%).
+// (At λΔt = 0.1 exp and linear differ by 5%, below the resolution: those two cases test w only.)
+TEST(TransitionRules, EdgeErosionProbabilityIsOneMinusExpOfTheWeightedRate) {
+  const double e_edge = straight_edge_offset(4.0), t_edge = 0.5, ell = 0.02, h0 = 250e-9, v = 0.5;
+  const size_t N = 20000;
+  const CounterRandom random(77);
+  std::vector<std::uint64_t> ids(N);
+  for (size_t i = 0; i < N; ++i) ids[i] = 5 + 11 * i;
+  const std::vector<double> V(N, h0 * ell * ell), h(N, h0), b(N, 0.0);
+  ASSERT_DOUBLE_EQ(edge_weight(0.75 * e_edge, e_edge, t_edge), 0.5);
+  struct Case {
+    double offset, rate, p;  // rate = v_e Δt/ℓ; p expected
+  };
+  const Case cases[] = {{e_edge, 1.0, 1.0 - std::exp(-1.0)},             // 0.632
+                        {0.75 * e_edge, 1.0, 1.0 - std::exp(-0.5)},      // w = 0.5: 0.393
+                        {e_edge, 0.1, 1.0 - std::exp(-0.1)},             // 0.095
+                        {0.75 * e_edge, 0.1, 1.0 - std::exp(-0.05)}};    // half the rate: 0.049
+  std::uint64_t step = 3;
+  for (const Case& c : cases) {
+    const std::vector<double> e(N, c.offset);
+    std::vector<char> out(N, 0);
+    mark_edge_erosion(N, ids.data(), e.data(), V.data(), h.data(), b.data(), e_edge, t_edge, v, c.rate * ell / v, step++,
+                      random, out);
+    const double count = static_cast<double>(std::count(out.begin(), out.end(), 1));
+    const double mean = N * c.p, sd = std::sqrt(N * c.p * (1.0 - c.p));
+    EXPECT_NEAR(count, mean, 5.0 * sd) << "w " << edge_weight(c.offset, e_edge, t_edge) << ", λΔt " << c.rate;
+  }
+  EXPECT_NEAR(1.0 - std::exp(-1.0), 0.632, 0.001);
+}
+
+// The erosion iterated on a static strip, the offsets recomputed on the remaining particles every
+// step (as run_transitions does): the measured speed of a straight front, in units of v_e.
+// Strip: nx columns (x) × ny rows (y), spacing dx, square or hexagonal (rows along x, every other
+// one shifted by dx/2, row pitch √3/2 dx); the 4 outer columns at each x end are rim-pinned
+// (boundary = 1, the film going on along x), so only the two y edges erode. In the central window
+// (columns 16 .. nx − 17, 4 supports from the pinned ends) the consumed depth per side is
+// removed / (2 × columns) rows; the front speed is the depth between 2 and 12 rows consumed over
+// the time it took. `rate` = v_e Δt/ℓ, the per-step exponent for w = 1.
+double front_speed(bool hexagonal, std::uint64_t seed, double rate, double speed_factor = 1.0, double jitter = 0.0) {
+  std::mt19937_64 jrng(seed);
+  std::uniform_real_distribution<double> ju(-1.0, 1.0);
+  const int nx = 64, ny = 40;
+  const double dx = 0.02, h0 = 250e-9, pitch = hexagonal ? 0.5 * std::sqrt(3.0) * dx : dx;
+  const double area = dx * pitch, ell = std::sqrt(area), v = 0.3, dt = rate * ell / v;
+  const double H = 4.0 * dx, e_edge = straight_edge_offset(4.0), t_edge = 0.5;
+  const CounterRandom random(seed);
+  std::vector<double> x, b;
+  std::vector<std::uint64_t> ids;
+  std::vector<char> window;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      x.insert(x.end(), {(i + (hexagonal && j % 2 ? 0.5 : 0.0)) * dx + jitter * dx * ju(jrng), j * pitch + jitter * dx * ju(jrng), 0.0});
+      b.push_back(i < 4 || i >= nx - 4 ? 1.0 : 0.0);
+      ids.push_back(7 + 3 * ids.size());
+      window.push_back(i >= 16 && i < nx - 16);
+    }
+  const long columns = nx - 32;
+  long in_window = std::count(window.begin(), window.end(), 1);
+  const long full = in_window;
+  double t2 = -1.0, t12 = -1.0;
+  for (std::uint64_t step = 0; t12 < 0.0 && step < 100000; ++step) {
+    const size_t N = ids.size();
+    const NeighborList nl = build_neighbor_list(x, N, ids, H);
+    const std::vector<double> n = [&] {
+      std::vector<double> r;
+      for (size_t i = 0; i < N; ++i) r.insert(r.end(), {0.0, 0.0, 1.0});
+      return r;
+    }();
+    const std::vector<double> V(N, h0 * area), h(N, h0);
+    std::vector<double> e(N, 0.0);
+    edge_offset(N, x.data(), n.data(), V.data(), h.data(), nl, FilmNeighborRule{H, 0.2}, e.data());
+    std::vector<char> out(N, 0);
+    mark_edge_erosion(N, ids.data(), e.data(), V.data(), h.data(), b.data(), e_edge, t_edge, speed_factor * v, dt, step,
+                      random, out);
+    size_t k = 0;
+    for (size_t i = 0; i < N; ++i) {
+      if (out[i]) {
+        in_window -= window[i];
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) x[3 * k + c] = x[3 * i + c];
+      b[k] = b[i], ids[k] = ids[i], window[k] = window[i];
+      ++k;
+    }
+    x.resize(3 * k), b.resize(k), ids.resize(k), window.resize(k);
+    const double depth = static_cast<double>(full - in_window) / (2.0 * columns);  // rows per side
+    const double t = static_cast<double>(step + 1) * dt;
+    if (t2 < 0.0 && depth >= 2.0) t2 = t;
+    if (t12 < 0.0 && depth >= 12.0) t12 = t;
+  }
+  return 10.0 * pitch / (t12 - t2) / v;
+}
+
+TEST(TransitionRules, EdgeErosionFrontSpeedOnAStrip) {
+  // v_e is a rate scale, not the front speed: once an outer particle leaves, the one behind it
+  // gets w > 0 only as its neighbourhood empties, so a straight front lags the rate v_e/ℓ per
+  // particle. Measured with this function at v_e Δt/ℓ = 0.05 (the deck's mean step: Δt ≈ 1.3 ms,
+  // ℓ ≈ 1.8 cm, v_e = 1 m/s gives 0.07), 6 seeds each: square 0.77–0.85 v_e (mean 0.82),
+  // hexagonal 0.83–0.92 (mean 0.88), seed-to-seed σ ≈ 0.03; jittered lattices (±0.1–0.3 Δx)
+  // 0.79–0.93; at v_e Δt/ℓ = 0.5 the front drops to 0.65–0.75 (one row per step at most).
+  // Band [0.70, 1.00]: ≥ 3σ from either lattice's mean. A rate off by 2× moves the measure to
+  // ≈ 1.6 or ≈ 0.43 (checked below), far outside.
+  const double lo = 0.70, hi = 1.00;
+  for (bool hexagonal : {false, true}) {
+    const double v = front_speed(hexagonal, 11, 0.05);
+    std::cout << (hexagonal ? "hexagonal" : "square") << " front speed " << v << " v_e\n";
+    EXPECT_GT(v, lo) << (hexagonal ? "hexagonal" : "square");
+    EXPECT_LT(v, hi) << (hexagonal ? "hexagonal" : "square");
+  }
+  // Sensitivity: the same strip with the rate doubled or halved (front speed in units of the
+  // nominal v_e) leaves the band.
+  const double doubled = front_speed(false, 11, 0.05, 2.0), halved = front_speed(false, 11, 0.05, 0.5);
+  std::cout << "square, rate 2x: " << doubled << ", rate 1/2: " << halved << " (nominal v_e)\n";
+  EXPECT_GT(doubled, hi) << "rate 2×: " << doubled;
+  EXPECT_LT(halved, lo) << "rate ½: " << halved;
 }
 
 TEST(TransitionRules, HalfAndWholeMassesAreExact) {

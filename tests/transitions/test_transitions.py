@@ -11,7 +11,8 @@
   rupture_erosion  the same with the edge erosion (transitions.edge_erosion_speed) firing: edge
              particles leave after the punctured ones, from the hole (picked by id), at 1, 2 and 3
              ranks bitwise equal (the draws are keyed by id and step); the closed bubble at rest
-             (no puncture) loses none;
+             (no puncture) loses none; restarted at 2 ranks from the 1-rank run's checkpoint at
+             0.1 s (erosion before and after it), it ends bitwise equal to the uninterrupted run;
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -47,15 +48,20 @@ RUPTURE = [os.path.join(SOURCE_DIR, "input", "bubble_rupture.yaml"),
            "-set", "transitions.puncture.radius=0.1", "-set", "checkpoint.time_interval=0", "-set", "film.edge_tension=true",
            "-set", "transitions.edge_erosion_speed=0"]  # the deck's erosion has its own scenario (rupture_erosion)
 
+# The reduced rupture runs the deck's bulk (unclamped, Δx_b = 12.7 mm, ρ0 = 0.0767 kg/m³, set for
+# 10,000 film particles; at 1200 the converted particles carry 8× the mass of a bulk lattice cell,
+# which changes the bulk's motion, not the transfer rules these scenarios check).
 # The reduced rupture with a low rim limit (1.1× the mean h), so the rim sheds within 0.6 s at
-# 1200 particles (the deck's 1.25 fires from 0.46 s at 4000); frames every 0.05 s, so one falls on
+# 1200 particles (the deck's 1.25 fired from 0.46–0.54 s in the 4000-particle runs without
+# erosion, docs/validation/rupture.md); frames every 0.05 s, so one falls on
 # the puncture step. The deck's volume noise is off: its thick patches (h up to ~1.2 h̄ at 1200
 # particles) pass a 1.1 limit anywhere on the bubble; the mass noise stays (it leaves h even).
 RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval=0.05",
                          "-set", "transitions.max_thickness_ratio=1.1", "-set", "scene.perlin.volume_amplitude=0"]
 # The reduced rupture with the edge erosion (transitions.edge_erosion_speed) as the only criterion
-# after the puncture (the rim criterion off), 0.3 s.
-RUPTURE_EROSION = RUPTURE + ["-set", "run.end_time=0.3", "-set", "run.frame_interval=0.05",
+# after the puncture (the rim criterion off), 0.2 s; a checkpoint at 0.1 s for the restart leg.
+RUPTURE_EROSION = RUPTURE + ["-set", "run.end_time=0.2", "-set", "run.frame_interval=0.05",
+                             "-set", "checkpoint.time_interval=0.1",
                              "-set", "transitions.max_thickness_ratio=0", "-set", "transitions.edge_erosion_speed=0.5"]
 PUNCTURE_TIME = 0.05  # transitions.puncture.time of input/bubble_rupture.yaml; a frame falls on it
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
@@ -201,6 +207,28 @@ elif scenario == "rupture_erosion":
     n_rest = float(rows(rest)[-1]["transfers_film_to_bulk"])
     t.check(n_rest == 0, "rupture_erosion: a closed bubble at rest loses no particle", f"{n_rest:.0f} transfers")
     same_at_ranks(ref, RUPTURE_EROSION, "rupture_erosion")
+    # Restart: from the 1-rank run's checkpoint at 0.1 s, at 2 ranks, to the end. The draws are
+    # keyed by (id, step), so the step counter and the ids must come back; eroded particles leave
+    # both before and after the checkpoint, so both halves exercise the criterion.
+    checkpoints = sorted(glob.glob(os.path.join(ref, "checkpoints", "checkpoint_*.h5")))
+    mid, bulk_mid, t_mid = None, 0, None
+    for path in checkpoints[:-1]:  # not the final one
+        with h5py.File(path, "r") as f:
+            tc = float(numpy.asarray(f.attrs["time"]).reshape(-1)[0])
+            if abs(tc - 0.1) < 0.02 and (t_mid is None or abs(tc - 0.1) < abs(t_mid - 0.1)):
+                mid, bulk_mid, t_mid = path, len(f["bulk/id"]), tc
+    t.check(mid is not None, "rupture_erosion: a checkpoint at t ≈ 0.1 s", str(checkpoints))
+    if mid is not None:
+        t.check(punctured < bulk_mid < n, "rupture_erosion: the restart point falls between erosions",
+                f"{punctured} punctured, {bulk_mid} bulk at 0.1 s, {n:.0f} at the end")
+        restarted = os.path.join(work, "restart")
+        rc, out, err, _ = run(2, RUPTURE_EROSION + ["-set", f"run.output_dir={restarted}", "-restart", mid], timeout=240)
+        t.check(rc == 0 and "restarted from" in out, "rupture_erosion: restart at 2 ranks", out + err)
+        final = final_checkpoint(restarted)
+        t.check(final is not None and os.path.basename(final) == os.path.basename(final_checkpoint(ref)),
+                "rupture_erosion: the restart ends at the same step", f"{final}")
+        t.check(final is not None and digest(final) == digest(final_checkpoint(ref)),
+                "rupture_erosion: restarted (1 -> 2 ranks) bitwise equal to the uninterrupted run")
 elif scenario == "dripping":
     ref = leg(1, DRIPPING, "np1")
     n = conservation(ref, "film_to_bulk", "dripping")

@@ -1,0 +1,70 @@
+"""tools/rupture_structures.py on synthetic clusters (spacing Δx_b = 1, linking 1.5 Δx_b): a
+straight thread, a curved thread (a half circle) and a 3-wide ribbon are filaments; a cube, a
+filled ball, a flat 6 × 6 sheet and a hollow shell are not (long: "sheet"; short: "droplet");
+a lone particle is a single. Prints each shape's length, slenderness and spread, so a change of
+the thresholds shows its margin.
+
+    /usr/bin/python3 tests/transitions/test_rupture_structures.py
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import rupture_structures as rs  # noqa: E402
+
+rng = np.random.default_rng(5)
+
+
+def jitter(x, a=0.05):
+    """A small random offset: real clusters are not lattices, and ties in the graph are broken."""
+    return x + rng.uniform(-a, a, x.shape)
+
+
+def grid(nx, ny, nz):
+    return np.array([[i, j, k] for i in range(nx) for j in range(ny) for k in range(nz)], float)
+
+
+def shell(radius, n):
+    k = np.arange(n) + 0.5
+    z = 1 - 2 * k / n
+    r = np.sqrt(1 - z * z)
+    phi = np.pi * (3 - np.sqrt(5)) * k
+    return radius * np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
+
+
+arc = np.linspace(0, np.pi, 25)
+ball = grid(7, 7, 7) - 3.0
+ball = ball[np.linalg.norm(ball, axis=1) <= 3.0]
+cases = {
+    # shape: (points, expected kind)
+    "thread (20 particles)": (jitter(grid(20, 1, 1)), "filament"),
+    "curved thread (half circle, radius 8)": (jitter(np.column_stack([8 * np.cos(arc), 8 * np.sin(arc), 0 * arc])), "filament"),
+    "ribbon 3 x 20": (jitter(grid(20, 3, 1)), "filament"),
+    "cube 5 x 5 x 5": (jitter(grid(5, 5, 5)), "sheet"),
+    "ball, radius 3": (jitter(ball), "sheet"),
+    "flat sheet 6 x 6": (jitter(grid(6, 6, 1)), "sheet"),
+    # three 12-particle threads from one point: slender (n Δx/L ≈ 1.5) but the third arm is far
+    # from the longest path (two arms): the spread test's case, a network
+    "Y network of three threads": (jitter(np.vstack([np.outer(np.arange(1, 13), [np.cos(a), np.sin(a), 0.0])
+                                                    for a in (0.0, 2.1, 4.2)] + [np.zeros((1, 3))])), "sheet"),
+    "hollow shell, radius 3 (113 particles at spacing ~1)": (jitter(shell(3.0, 113)), "sheet"),
+    "small drop 2 x 2 x 2": (jitter(grid(2, 2, 2)), "droplet"),
+}
+failures = 0
+for name, (x, expected) in cases.items():
+    found = rs.structures(x, 1.5, 1.0)
+    ok = len(found) == 1 and found[0]["kind"] == expected
+    s = found[0]
+    print(f"{'ok  ' if ok else 'FAIL'} {name}: {len(found)} cluster(s), n {s['n']}, L {s['length']:.2f}, "
+          f"n dx/L {s['slenderness']:.2f}, spread {s['spread']:.2f} -> {s['kind']} (expected {expected})")
+    failures += not ok
+# Several shapes at once, far apart: one cluster each, and the labels of classify() match.
+parts = [cases["thread (20 particles)"][0], cases["cube 5 x 5 x 5"][0] + [0, 50, 0], np.array([[0.0, -40, 0]])]
+labels, found = rs.classify(np.vstack(parts), 1.5, 1.0)
+kinds = sorted(s["kind"] for s in found)
+ok = kinds == ["filament", "sheet", "single"] and len(np.unique(labels)) == 3
+print(f"{'ok  ' if ok else 'FAIL'} three shapes together: {kinds}")
+failures += not ok
+sys.exit(1 if failures else 0)
