@@ -326,7 +326,7 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
     }
     p.mass = 2.0 * F.data(ff.mass)[i];
     p.surfactant = F.data(ff.half_volume)[i] / F.data(ff.h)[i] * F.data(ff.surfactant)[i];
-    p.thickness_nm = 2.0 * F.data(ff.h_adv)[i] * 1e9;
+    p.thickness_nm = thickness_nm_of(F.data(ff.h_adv)[i]);
     new_bulk.push_back(p);
   }
 
