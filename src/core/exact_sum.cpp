@@ -9,31 +9,7 @@ namespace {
 __extension__ typedef unsigned __int128 uint128;  // GCC/Clang extension; exact 128-bit shifts
 }  // namespace
 
-void ExactAccumulator::add(double x) {
-  if (!std::isfinite(x)) {
-    special_ |= std::isnan(x) ? 1 : (x > 0 ? 2 : 4);
-    return;
-  }
-  if (x == 0.0) return;
-  int exponent = 0;
-  double fraction = std::frexp(std::fabs(x), &exponent);  // |x| = fraction * 2^exponent, fraction in [0.5, 1)
-  // 53-bit integer mantissa with its lowest bit at 2^(exponent-53); subnormals have fewer bits.
-  auto mantissa = static_cast<std::uint64_t>(std::ldexp(fraction, 53));
-  int low_bit = exponent - 53;
-  if (low_bit < kLowBit) {  // subnormal: shift the mantissa down, the dropped bits are zero
-    mantissa >>= (kLowBit - low_bit);
-    low_bit = kLowBit;
-  }
-  int position = low_bit - kLowBit;
-  int k = position / 32, shift = position % 32;
-  uint128 v = static_cast<uint128>(mantissa) << shift;
-  std::int64_t sign = x < 0 ? -1 : 1;
-  limb_[k] += sign * static_cast<std::int64_t>(static_cast<std::uint64_t>(v) & 0xffffffffu);
-  limb_[k + 1] += sign * static_cast<std::int64_t>(static_cast<std::uint64_t>(v >> 32) & 0xffffffffu);
-  limb_[k + 2] += sign * static_cast<std::int64_t>(static_cast<std::uint64_t>(v >> 64));
-  // Each limb grows by less than 2^32 per add; normalise long before int64 could overflow.
-  if (++adds_since_normalise_ >= (1ll << 30)) normalise();
-}
+void ExactAccumulator::add_special(double x) { special_ |= std::isnan(x) ? 1 : (x > 0 ? 2 : 4); }
 
 void ExactAccumulator::normalise() {
   // Canonical form: limbs 0..n-2 in [0, 2^32), the top limb carries the sign.

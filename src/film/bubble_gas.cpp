@@ -1,6 +1,7 @@
 #include "film/bubble_gas.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 
@@ -21,13 +22,17 @@ bool in_range(long b, size_t n_bubbles) { return b >= 0 && static_cast<size_t>(b
 
 void add_bubble_centroid_sums(size_t n_owned, const double* x, const double* bubble, size_t n_bubbles,
                               std::span<ExactAccumulator> sums) {
+  // The count in integers, added once per bubble: the same exact sum as adding 1.0 per particle.
+  std::vector<std::uint64_t> count(n_bubbles, 0);
   for (size_t i = 0; i < n_owned; ++i) {
     const long b = bubble_of(bubble, i);
     if (!in_range(b, n_bubbles)) continue;
     ExactAccumulator* s = &sums[kCentroidSums * static_cast<size_t>(b)];
-    s[0].add(1.0);
+    ++count[static_cast<size_t>(b)];
     for (int k = 0; k < 3; ++k) s[1 + k].add(x[3 * i + k]);
   }
+  for (size_t b = 0; b < n_bubbles; ++b)
+    if (count[b] > 0) sums[kCentroidSums * b].add(static_cast<double>(count[b]));  // exact below 2^53
 }
 
 void set_bubble_centroids(std::span<const ExactAccumulator> sums, std::span<BubbleGas> bubbles) {
