@@ -154,7 +154,6 @@ void Simulation::restart_from(const std::string& argument) {
 
 void Simulation::write_frame() {
   ScopedEvent event("FrameOutput");
-  physics_->prepare_output(*engine_);
   if (frames_) frames_->write(comm_, static_cast<int>(next_frame_), time_, step_, species_view());
   if (diagnostics_) {
     std::vector<double> row = {dt_};

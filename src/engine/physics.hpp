@@ -40,8 +40,6 @@ class Physics {
   virtual double stable_dt(StepContext& context) = 0;
   // Advance from `time` by `dt`; `step` is the index of this step (collective).
   virtual void advance(StepContext& context, double time, double dt, std::uint64_t step) = 0;
-  // Fill output-only fields (colour, thickness ...) before a frame is written.
-  virtual void prepare_output(StepContext& /*context*/) {}
   // A row of the diagnostics CSV (collective; names with units, e.g. "kinetic_energy_J").
   virtual std::vector<std::string> diagnostic_columns() const { return {}; }
   virtual std::vector<double> diagnostics(StepContext& /*context*/) { return {}; }

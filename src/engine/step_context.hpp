@@ -28,7 +28,11 @@ class StepContext {
   virtual const NeighborList& neighbors(Species s) = 0;
   // Bring the ghost copies of these fields up to date (a no-op for fields already fresh).
   virtual void update_ghosts(Species s, std::span<const FieldId> fields) = 0;
-  // The owned values of these fields changed: their ghosts are stale until updated.
+  // The owned values of these fields changed: their ghosts are stale until updated, and the
+  // species' state_version changes. Every write of owned state must be announced here (or by
+  // positions_moved / particles_changed), and identically on every rank: results computed from
+  // the state are reused while the version stands (FilmSolver::begin_step), and a rank that
+  // reused while another recomputed would part ways at the next collective.
   virtual void mark_written(Species s, std::span<const FieldId> fields) = 0;
   // Owned positions changed: the engine migrates particles and rebuilds neighbour lists when
   // the skin is used up, else refreshes ghost positions. Particle indices may change.
