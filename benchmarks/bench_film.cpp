@@ -15,6 +15,7 @@
 
 #include "core/random.hpp"
 #include "film/curvature.hpp"
+#include "film/pressure.hpp"
 #include "film/film_forces.hpp"
 #include "film/film_operators.hpp"
 #include "film/height.hpp"
@@ -132,6 +133,26 @@ void BM_Curvature(benchmark::State& s) {
     compute_mean_curvature(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, out);
   });
 }
+// FilmPreliminaries' neighbour loops without solids: divergence + κ_h + stiffness in one loop and
+// the curvature fit in another (as before), against all four in one loop (now).
+void BM_DivergenceKappaHThenCurvature(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    double stiffness = 0.0;
+    compute_divergence_and_kappa_h(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(), f.list,
+                                   f.rule, out, out + f.n, &stiffness);
+    compute_mean_curvature(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, out + 2 * f.n);
+    benchmark::DoNotOptimize(stiffness);
+  });
+}
+void BM_Preliminaries(benchmark::State& s) {
+  run(s, [](const Film& f, double* out) {
+    double stiffness = 0.0;
+    compute_divergence_kappa_h_and_curvature(f.n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(),
+                                             f.velocity.data(), f.list, f.rule, out, out + f.n, out + 2 * f.n,
+                                             &stiffness);
+    benchmark::DoNotOptimize(stiffness);
+  });
+}
 void BM_Diffusion(benchmark::State& s) {
   run(s, [](const Film& f, double* out) {
     const DiffusedField fields[2] = {{f.surfactant.data(), 1e-5, out}, {f.vorticity.data(), 1e-5, out + f.n}};
@@ -173,6 +194,8 @@ BENCHMARK(BM_Divergence)->Apply(sizes);
 BENCHMARK(BM_KappaH)->Apply(sizes);
 BENCHMARK(BM_Stiffness)->Apply(sizes);
 BENCHMARK(BM_Curvature)->Apply(sizes);
+BENCHMARK(BM_DivergenceKappaHThenCurvature)->Apply(sizes);
+BENCHMARK(BM_Preliminaries)->Apply(sizes);
 BENCHMARK(BM_Diffusion)->Apply(sizes);
 BENCHMARK(BM_Forces)->Apply(sizes);
 

@@ -54,6 +54,15 @@ void compute_mean_curvature(size_t n_owned, const double* x, const double* norma
                             double* two_kappa_c, const CurvatureOptions& options = {},
                             const double* boundary = nullptr);
 
+// FilmPreliminaries without solids: compute_divergence_and_kappa_h (∇_s·u of eqs. 15–17, κ_h and,
+// with `stiffness`, laplacian_stiffness) and compute_mean_curvature with the default options and
+// no boundary, in one neighbour loop. Every result is bitwise that of the separate calls.
+void compute_divergence_kappa_h_and_curvature(size_t n_owned, const double* x, const double* normal,
+                                              const double* half_volume, const double* h, const double* velocity,
+                                              const NeighborList& neighbors, const FilmNeighborRule& rule,
+                                              double* divergence, double* kappa_h, double* two_kappa_c,
+                                              double* stiffness = nullptr);
+
 // "fit", "normalised" or "paper" (deck values); anything else throws tfsph::Error.
 CurvatureScheme parse_curvature_scheme(const char* name);
 const char* curvature_scheme_name(CurvatureScheme scheme);

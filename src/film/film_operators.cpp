@@ -8,30 +8,16 @@
 
 namespace tfsph {
 
+using detail::particle_areas;
+#if TFSPH_FILM_SIMD
+using simd::divergence_terms;
+#endif
+
 namespace {
 
 #if TFSPH_FILM_SIMD
 // AVX2 blocks of four candidates (film_simd.hpp) for the loops below; each returns how many
 // candidates it took and adds their terms to `sum` in list order.
-
-// One block's lane terms of the divergence, A_j (u_j·ẽ1^j − u_i·ẽ1^i) W'(|r~|) (eqs. 15–17);
-// clears the lanes of `bits` whose tangents are degenerate (|r~| = 0 or r along n_j).
-TFSPH_AVX2 inline __m256d divergence_terms(const simd::Block& b, const double* velocity, __m256d area_j,
-                                           __m256d rt_len, const __m256d rt[3], const __m256d u[3], __m256d H,
-                                           __m256d slope, int& bits) {
-  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
-  __m256d e[3];
-  const __m256d len = simd::tangential(b.r, b.nj, e);  // unit_tangent(r, n_j)
-  const __m256d r_len = _mm256_sqrt_pd(simd::dot3(b.r, b.r));
-  bits &= _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
-  bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
-  if (!bits) return zero;
-  __m256d e1j[3], uj[3];
-  for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
-  simd::load3(velocity, b.j, uj);
-  const __m256d u_along = _mm256_sub_pd(simd::dot3(uj, e1j), _mm256_div_pd(simd::dot3(u, rt), rt_len));
-  return _mm256_mul_pd(_mm256_mul_pd(area_j, u_along), simd::spiky_derivative(rt_len, H, slope));
-}
 
 // One block's lane terms of the Laplacian, weight_j L_ij.
 TFSPH_AVX2 inline __m256d laplacian_terms(__m256d weight, __m256d rt_len, __m256d H, __m256d slope, __m256d floor) {
@@ -128,8 +114,7 @@ size_t divergence_laplacian_blocks(const double* x, const double* normal, const 
 
 }  // namespace
 
-
-namespace {
+namespace detail {
 
 // A_j = V_j/h_j for every particle a pass can reach, evaluated once per particle rather than once
 // per pair (the same division, so the same bits).
@@ -139,7 +124,7 @@ std::vector<double> particle_areas(size_t extent, const double* half_volume, con
   return area;
 }
 
-}  // namespace
+}  // namespace detail
 
 void symmetric_gradient(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                         const double* h, const double* f, const NeighborList& neighbors, const FilmNeighborRule& rule,

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "film/film_neighbors.hpp"
 #include "geometry/local_frame.hpp"
@@ -157,5 +158,11 @@ double surface_divergence_laplacian_and_stiffness(size_t n_owned, const double* 
 // Laplacian (Gershgorin: |λ| <= 2 × this), for the explicit time-step limits. 0 when empty.
 double laplacian_stiffness(size_t n_owned, const double* x, const double* normal, const double* half_volume,
                            const double* h, const NeighborList& neighbors, const FilmNeighborRule& rule);
+
+// A_j = V_j/h_j for j < extent, once per particle rather than once per pair (the same division,
+// so the same bits); for loops outside this file that fuse several operators (curvature.cpp).
+namespace detail {
+std::vector<double> particle_areas(size_t extent, const double* half_volume, const double* h);
+}  // namespace detail
 
 }  // namespace tfsph

@@ -161,6 +161,26 @@ TFSPH_AVX2 inline __m256d quintic(__m256d r, __m256d H, __m256d coefficient) {
   return _mm256_mul_pd(coefficient, w);
 }
 
+// One block's lane terms of the divergence, A_j (u_j·ẽ1^j − u_i·ẽ1^i) W'(|r~|) (eqs. 15–17);
+// clears the lanes of `bits` whose tangents are degenerate (|r~| = 0 or r along n_j). Used by
+// film_operators.cpp's divergence blocks and curvature.cpp's fused Preliminaries blocks.
+TFSPH_AVX2 inline __m256d divergence_terms(const Block& b, const double* velocity, __m256d area_j,
+                                           __m256d rt_len, const __m256d rt[3], const __m256d u[3], __m256d H,
+                                           __m256d slope, int& bits) {
+  const __m256d zero = _mm256_setzero_pd(), tiny = _mm256_set1_pd(1e-12);
+  __m256d e[3];
+  const __m256d len = tangential(b.r, b.nj, e);  // unit_tangent(r, n_j)
+  const __m256d r_len = _mm256_sqrt_pd(dot3(b.r, b.r));
+  bits &= _mm256_movemask_pd(_mm256_cmp_pd(rt_len, zero, _CMP_GT_OQ));
+  bits &= _mm256_movemask_pd(_mm256_cmp_pd(len, _mm256_mul_pd(tiny, r_len), _CMP_GT_OQ));
+  if (!bits) return zero;
+  __m256d e1j[3], uj[3];
+  for (int d = 0; d < 3; ++d) e1j[d] = _mm256_div_pd(e[d], len);
+  load3(velocity, b.j, uj);
+  const __m256d u_along = _mm256_sub_pd(dot3(uj, e1j), _mm256_div_pd(dot3(u, rt), rt_len));
+  return _mm256_mul_pd(_mm256_mul_pd(area_j, u_along), spiky_derivative(rt_len, H, slope));
+}
+
 // Four sums s_k (lanes of acc) each += a_k[l] for l = 0..3 in turn: a 4×4 transpose, then four
 // vector adds, so every sum adds its four terms in list order.
 TFSPH_AVX2 inline __m256d add_transposed(__m256d acc, __m256d a0, __m256d a1, __m256d a2, __m256d a3) {

@@ -462,10 +462,11 @@ void FilmSolver::run_preliminaries(StepContext& context, double time, double* st
   const double* rims = has_walls() ? ps.data(fields_.boundary) : nullptr;
   compute_surface_tension(n, ps.data(fields_.surfactant), params_.gamma0, params_.gamma_a, gamma);
   if (!rims) {
-    // Without solids both in one neighbour loop (the same bits as the two calls below).
-    ScopedEvent event("FilmDivergenceKappaH");
-    compute_divergence_and_kappa_h(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence, kappa_h,
-                                   stiffness);
+    // Without solids divergence, κ_h, the stiffness and the curvature fit (the solver's default
+    // CurvatureOptions) in one neighbour loop: the same bits as the calls below.
+    ScopedEvent event("FilmDivergenceKappaHCurvature");
+    compute_divergence_kappa_h_and_curvature(n, x, normal, V, h, ps.data(fields_.velocity), nl, rule, divergence,
+                                             kappa_h, ps.data(fields_.two_kappa_c), stiffness);
   } else {
     // The stiffness sums over every neighbour (no skip mask, no rim areas): its own loop.
     if (stiffness) *stiffness = laplacian_stiffness(n, x, normal, V, h, nl, rule);
@@ -477,10 +478,10 @@ void FilmSolver::run_preliminaries(StepContext& context, double time, double* st
       ScopedEvent event("FilmKappaH");
       compute_kappa_h(n, x, normal, V, h, nl, rule, kappa_h, rims);
     }
-  }
-  {
-    ScopedEvent event("FilmCurvature");
-    compute_mean_curvature(n, x, normal, V, h, nl, rule, ps.data(fields_.two_kappa_c), {}, rims);
+    {
+      ScopedEvent event("FilmCurvature");
+      compute_mean_curvature(n, x, normal, V, h, nl, rule, ps.data(fields_.two_kappa_c), {}, rims);
+    }
   }
   if (!has_walls()) {
     compute_pressure(n, h, gamma, kappa_h, divergence, pressure_coefficients(params_), ps.data(fields_.pressure));

@@ -19,6 +19,7 @@
 #include "film/film_simd.hpp"
 #include "film/height.hpp"
 #include "film/normals.hpp"
+#include "film/pressure.hpp"
 #include "film/transport.hpp"
 #include "geometry/analytic_surfaces.hpp"
 #include "neighbors/active_prefix.hpp"
@@ -110,6 +111,12 @@ void expect_same_bits(const char* name, size_t size, const std::function<void(do
   EXPECT_GT(nonzero, size / 2) << name;
 }
 
+size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
+  size_t differ = 0;
+  for (size_t k = 0; k < a.size(); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
+  return differ;
+}
+
 // The force pass's input for a test film with the given lists.
 FilmForceInput force_input(const Film& f, const NeighborList& list) {
   FilmForceInput in;
@@ -171,6 +178,25 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
     for (size_t k = 0; k < 2 * n + 1; ++k) differ += std::memcmp(&all[k], &out[k], sizeof(double)) != 0;
     EXPECT_EQ(differ, 0u) << "fused divergence, laplacian and stiffness";
   });
+  // FilmPreliminaries' loop without solids: against compute_divergence_and_kappa_h and the
+  // default curvature called one by one (with whichever loops are on), with and without stiffness.
+  for (const bool with_stiffness : {true, false}) {
+    expect_same_bits("divergence, kappa_h, stiffness and curvature in one loop", 3 * n + 1, [&](double* out) {
+      std::vector<double> all(3 * n + 1, 0.0);
+      compute_divergence_kappa_h_and_curvature(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(),
+                                               f.velocity.data(), f.list, f.rule, all.data(), all.data() + n,
+                                               all.data() + 2 * n, with_stiffness ? &all[3 * n] : nullptr);
+      compute_divergence_and_kappa_h(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(),
+                                     f.list, f.rule, out, out + n, with_stiffness ? &out[3 * n] : nullptr);
+      compute_mean_curvature(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule, out + 2 * n);
+      if (!with_stiffness) out[3 * n] = 0.0;
+      EXPECT_EQ(differing(std::vector<double>(out, out + 3 * n + 1), all), 0u)
+          << "fused Preliminaries loop" << (with_stiffness ? " with stiffness" : "");
+      EXPECT_EQ(all[3 * n], with_stiffness ? laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(),
+                                                                 f.h.data(), f.list, f.rule)
+                                           : 0.0);
+    });
+  }
   expect_same_bits("stiffness", 1, [&](double* out) {
     out[0] = laplacian_stiffness(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.list, f.rule);
   });
@@ -227,6 +253,10 @@ std::vector<double> all_passes(const Film& f, const NeighborList& list) {
                                                           f.velocity.data(), f.surfactant.data(), list, f.rule, o, o + n);
   });
   take(n, [&](double* o) { compute_mean_curvature(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, o); });
+  take(3 * n + 1, [&](double* o) {
+    compute_divergence_kappa_h_and_curvature(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), f.velocity.data(),
+                                             list, f.rule, o, o + n, o + 2 * n, &o[3 * n]);
+  });
   take(2 * n, [&](double* o) {
     const DiffusedField fields[2] = {{f.surfactant.data(), 1.0, o}, {f.vorticity.data(), 2.0, o + n}};
     diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, 1e-3, fields);
@@ -235,12 +265,6 @@ std::vector<double> all_passes(const Film& f, const NeighborList& list) {
     add_tangential_forces(force_input(f, list), kAllTangentialForces, o);
   });
   return out;
-}
-
-size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
-  size_t differ = 0;
-  for (size_t k = 0; k < a.size(); ++k) differ += std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
-  return differ;
 }
 
 // The partitioned list: same candidates; the prefix is exactly those closer than H, each run in
