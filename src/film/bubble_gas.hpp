@@ -27,7 +27,7 @@ struct BubbleGas {
   double centroid[3] = {0.0, 0.0, 0.0};
   double area = 0.0;              // Σ A_i [m²]
   double half_volume = 0.0;       // Σ V_i [m³] of the film of this bubble
-  double mean_gamma = 0.0;        // area-weighted mean γ [N/m]
+  double mean_gamma = 0.0;        // area-weighted mean γ [N/m], of Γ at the step's start (before diffusion)
   double particles = 0.0;         // number of particles
 
   double pressure_jump() const { return pressure - ambient_pressure; }

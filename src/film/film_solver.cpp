@@ -352,7 +352,9 @@ std::vector<Pass> FilmSolver::step_passes(double dt, double time, std::uint64_t 
     passes.push_back({"FilmDiffusion", kFilm, diffusion_reads, {f.surfactant, f.vorticity},
                       [this, dt](StepContext& c) { run_diffusion(c, dt); }});
   }
-  // The gas volumes read x, n, V, h (Diffusion changes only Γ and ζ), so begin_step's are the same.
+  // The gas volumes and pressures read x, n, V, h, which Diffusion leaves alone, so begin_step's
+  // are the step's. Only the area-weighted mean γ also reads Γ, so it is from before this step's
+  // diffusion; it sets only the initial gas constant (initialise_bubble_gas), never the step.
   if (with_step_start && !bubbles_.empty()) passes.push_back(bubble_gas_pass());
   std::vector<FieldId> force_reads;
   if (params_.tangential_terms) {

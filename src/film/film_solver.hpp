@@ -12,8 +12,9 @@
 //
 // One step (decisions: Algorithm 1 → ĥ, Γ updates → forces → velocity → position → frames → h):
 // ("b" = the boundary field, read only when solids exist; "bubble" = the bubble index.)
-// begin_step runs the first pass and FilmBubbleGas on the state the step starts from (both
-// read nothing the later passes change), then stable_dt and advance reuse them: see begin_step.
+// begin_step runs the first pass and FilmBubbleGas on the state the step starts from (the gas
+// volumes read nothing the later passes change; its mean γ does, see bubble_gas.hpp), then
+// stable_dt and advance reuse them: see begin_step.
 //   FilmPreliminaries  reads x u n V h (b)    writes γ, ∇_s·u_s, κ_h, 2κ_c, p     (Alg. 1)
 //   FilmAdvectedHeight (local + global sum)   writes ĥ                            (Alg. 3 l. 3)
 //   FilmDiffusion      reads x n V h Γ ζ (b)  writes Γ, ζ                         (Alg. 3 l. 4)
