@@ -8,6 +8,7 @@ tfsph_unit_test(test_film_forces SOURCES test_film_forces.cpp DEPENDS film_test_
 tfsph_unit_test(test_film_transport SOURCES test_film_transport.cpp DEPENDS film_test_support)
 tfsph_unit_test(test_film_advected_blend SOURCES test_film_advected_blend.cpp DEPENDS film_test_support)
 tfsph_unit_test(test_film_simd SOURCES test_film_simd.cpp DEPENDS film_test_support)
+tfsph_unit_test(test_ldlt5 SOURCES test_ldlt5.cpp DEPENDS film_test_support)
 tfsph_mpi_test(test_film_solver SOURCES test_film_solver.cpp DEPENDS film_test_support RANKS 1)
 
 # Validation cases: small versions in ctest, full size through tools/film_validation.sh.
