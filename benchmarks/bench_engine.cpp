@@ -54,7 +54,7 @@ void BM_NeighbourBuild(benchmark::State& state, bool film) {
   for (auto _ : state) {
     NeighborList list = build_neighbor_list(x, n, ids, radius);
     pairs = list.total();
-    benchmark::DoNotOptimize(list.index.data());
+    benchmark::DoNotOptimize(list.delta.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
   state.counters["neighbours_per_particle"] = static_cast<double>(pairs) / static_cast<double>(n);

@@ -100,7 +100,7 @@ struct FilmKernels {
 // (NeighborList::index_extent), else a scan of every list.
 inline size_t neighbor_extent(const NeighborList& neighbors, size_t n_owned) {
   size_t extent = neighbors.index_extent;
-  if (extent == 0 && !neighbors.index.empty()) extent = static_cast<size_t>(largest_neighbor_index(neighbors)) + 1;
+  if (extent == 0 && neighbors.total() != 0) extent = static_cast<size_t>(largest_neighbor_index(neighbors)) + 1;
   return extent > n_owned ? extent : n_owned;
 }
 

@@ -105,8 +105,10 @@ void partition_active(NeighborList& list, const double* x, std::span<const std::
   std::vector<char> in;
   std::vector<std::uint32_t> merged;
   for (size_t i = 0; i < n; ++i) {
-    std::uint32_t* c = list.index.data() + list.offset[i];
-    const size_t count = static_cast<size_t>(list.offset[i + 1] - list.offset[i]);
+    // The candidates as 32-bit indices (decoded into the list's scratch, or a wide row itself);
+    // the list is rewritten only where the partition changed.
+    const std::uint32_t* c = list.of(i).data();
+    const size_t count = list.count(i);
     const size_t p = fresh ? count : std::min<size_t>(list.active[i], count);  // a list rebuilt in place
     const double* xi = &x[3 * i];
 #if TFSPH_PREFIX_AVX2
@@ -138,10 +140,10 @@ void partition_active(NeighborList& list, const double* x, std::span<const std::
         }
       }
     }
-    std::copy(merged.begin(), merged.end(), c);
+    list.reorder_row(i, merged.data());
   }
-  // The same indices as before, but the list may be new: cheaper here than in every pass.
-  list.index_extent = list.index.empty() ? 0 : largest_neighbor_index(list) + 1;
+  // index_extent: the same candidates as before, reordered, so the builders' value stands.
+  if (list.index_extent == 0 && list.total() != 0) list.index_extent = largest_neighbor_index(list) + 1;
 }
 
 }  // namespace tfsph

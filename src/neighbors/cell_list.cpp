@@ -24,8 +24,9 @@ NeighborList build_neighbor_list(std::span<const double> positions, size_t n_own
                  ez = positions[3 * j + 2] - positions[3 * i + 2];
     return j != i && ex * ex + ey * ey + ez * ez < r2;
   };
-  // Count, then fill: the index array is allocated once at its exact size (the lists are most
-  // of a particle's memory, so no growth by doubling and no per-particle temporaries).
+  // Count, then fill: the delta array is allocated once at its exact size (the lists are most
+  // of a particle's memory, so no growth by doubling); each row is sorted in a small buffer and
+  // encoded (NeighborList::set_row).
   list.offset.assign(n_owned + 1, 0);
   std::uint64_t total = 0;
   for (size_t i = 0; i < n_owned; ++i) {
@@ -33,15 +34,17 @@ NeighborList build_neighbor_list(std::span<const double> positions, size_t n_own
     check_neighbor_total(total, n_owned, "neighbour search");
     list.offset[i + 1] = static_cast<std::uint32_t>(total);
   }
-  list.index.resize(list.offset[n_owned]);
+  list.base.assign(n_owned, 0);
+  list.delta.resize(static_cast<size_t>(list.offset[n_owned]) + NeighborList::kDeltaPad);
+  std::vector<std::uint32_t> row;
   for (size_t i = 0; i < n_owned; ++i) {
-    std::uint32_t* out = list.index.data() + list.offset[i];
-    std::uint32_t* const begin = out;
+    row.clear();
     grid.for_each_near(&positions[3 * i], [&](std::uint32_t j) {
-      if (inside(i, j)) *out++ = j;
+      if (inside(i, j)) row.push_back(j);
     });
     // Ascending global id (the canonical order every gather loop sums in).
-    std::sort(begin, out, [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+    std::sort(row.begin(), row.end(), [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+    list.set_row(i, row.data(), row.size());
   }
   return list;
 }

@@ -20,7 +20,7 @@ NeighborList build_cross_neighbor_list(std::span<const double> positions_a, size
   const CellGrid grid(positions_b, ids_b, radius, "cross-species neighbour search");
 
   NeighborList list;
-  list.offset.assign(n_owned_a + 1, 0);
+  list.offset.assign(1, 0);
   const double r2 = radius * radius;
   std::vector<std::uint32_t> found;
   for (size_t i = 0; i < n_owned_a; ++i) {
@@ -31,9 +31,7 @@ NeighborList build_cross_neighbor_list(std::span<const double> positions_a, size
       if (ex * ex + ey * ey + ez * ez < r2) found.push_back(j);
     });
     std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) { return ids_b[a] < ids_b[b]; });
-    list.index.insert(list.index.end(), found.begin(), found.end());
-    check_neighbor_total(list.index.size(), n_owned_a, "cross-species neighbour search");
-    list.offset[i + 1] = static_cast<std::uint32_t>(list.index.size());
+    list.append_row(found.data(), found.size());  // checks the total
   }
   return list;
 }

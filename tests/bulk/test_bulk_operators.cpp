@@ -16,19 +16,18 @@ namespace {
 
 // Every other particle within `radius`, in index order (all owned, no ghosts).
 NeighborList brute_force_neighbors(const std::vector<double>& x, double radius) {
-  NeighborList nl;
+  std::vector<std::uint32_t> offset{0}, index;
   const size_t n = x.size() / 3;
-  nl.offset.push_back(0);
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j) {
       if (i == j) continue;
       double r2 = 0;
       for (int k = 0; k < 3; ++k) r2 += (x[3 * i + k] - x[3 * j + k]) * (x[3 * i + k] - x[3 * j + k]);
-      if (r2 < radius * radius) nl.index.push_back(static_cast<std::uint32_t>(j));
+      if (r2 < radius * radius) index.push_back(static_cast<std::uint32_t>(j));
     }
-    nl.offset.push_back(nl.index.size());
+    offset.push_back(static_cast<std::uint32_t>(index.size()));
   }
-  return nl;
+  return NeighborList::from_csr(offset, index);
 }
 
 // A cubic lattice of k³ particles of spacing dx, centred on the origin.

@@ -139,17 +139,16 @@ std::unique_ptr<SerialFilmContext> make_context(FilmSolver& solver, const Layout
 
 NeighborList all_pairs_list(const std::vector<double>& x, double radius) {
   const size_t n = x.size() / 3;
-  NeighborList list;
-  list.offset.assign(n + 1, 0);
+  std::vector<std::uint32_t> offset(n + 1, 0), index;
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j) {
       if (j == i) continue;
       const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
-      if (dx * dx + dy * dy + dz * dz < radius * radius) list.index.push_back(static_cast<std::uint32_t>(j));
+      if (dx * dx + dy * dy + dz * dz < radius * radius) index.push_back(static_cast<std::uint32_t>(j));
     }
-    list.offset[i + 1] = list.index.size();
+    offset[i + 1] = static_cast<std::uint32_t>(index.size());
   }
-  return list;
+  return NeighborList::from_csr(offset, index);
 }
 
 }  // namespace tfsph::testing

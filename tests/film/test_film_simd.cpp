@@ -281,20 +281,19 @@ TEST(FilmSimd, ActivePrefixGivesTheSameBits) {
       const CounterRandom random(12);
       for (size_t i = 0; i < 3 * f.n; ++i) f.x[i] += 0.2 * f.rule.support * (random.uniform(i, 0, RandomStream::kTest, 8) - 0.5);
     }
-    NeighborList full = f.list;
-    full.active.clear();
     // The whole list in ascending id, as built.
-    for (size_t i = 0; i < f.n; ++i) {
-      auto span = full.of(i);
-      std::sort(full.index.begin() + static_cast<std::ptrdiff_t>(full.offset[i]),
-                full.index.begin() + static_cast<std::ptrdiff_t>(full.offset[i] + span.size()),
+    std::vector<std::uint32_t> offset, index;
+    f.list.to_csr(offset, index);
+    for (size_t i = 0; i < f.n; ++i)
+      std::sort(index.begin() + static_cast<std::ptrdiff_t>(offset[i]),
+                index.begin() + static_cast<std::ptrdiff_t>(offset[i + 1]),
                 [&](std::uint32_t a, std::uint32_t b) { return f.ids[a] < f.ids[b]; });
-    }
+    NeighborList full = NeighborList::from_csr(offset, index);
     partition_active(f.list, f.x.data(), f.ids, f.rule.support);
     expect_partitioned(f, full, f.list);
     // The extent the passes size their tables by comes from the partition, equal to a scan.
     full.index_extent = 0;
-    EXPECT_EQ(f.list.index_extent, 1 + *std::max_element(f.list.index.begin(), f.list.index.end()));
+    EXPECT_EQ(f.list.index_extent, 1 + *std::max_element(index.begin(), index.end()));
     EXPECT_EQ(neighbor_extent(f.list, f.n), neighbor_extent(full, f.n));
     for (const bool vector : {true, false}) {
       simd::avx2_enabled() = vector && __builtin_cpu_supports("avx2");

@@ -13,6 +13,7 @@
 
 #include "core/random.hpp"
 #include "engine/engine.hpp"
+#include "neighbors/active_prefix.hpp"
 #include "parallel/migration.hpp"
 
 using namespace tfsph;
@@ -285,6 +286,65 @@ TEST(NeighborList, OffsetsAre32BitAndTheTotalIsChecked) {
   } catch (const std::length_error& e) {
     EXPECT_NE(std::string(e.what()).find("more than 2^32 - 1 candidates; run on more ranks"), std::string::npos) << e.what();
   }
+}
+
+// 16-bit storage (neighbor_list.hpp): a row whose candidates span at most 65,535 indices is a
+// base + deltas, a wider one keeps 32-bit entries; either way of(), within(), decode(), to_csr()
+// and the partition give back exactly the candidates in their order.
+TEST(NeighborList, CompactAndWideRowsGiveBackTheirCandidates) {
+  const std::vector<std::vector<std::uint32_t>> rows = {
+      {3, 20, 70003},                                           // span 70,000: wide
+      {100000, 100001, 100000 + 65535},                         // span 65,535 exactly: compact
+      {},                                                       // no candidates
+      {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17}};  // 17: two vectors and a tail
+  std::vector<std::uint32_t> offset{0}, index;
+  for (const auto& r : rows) {
+    index.insert(index.end(), r.begin(), r.end());
+    offset.push_back(static_cast<std::uint32_t>(index.size()));
+  }
+  NeighborList list = NeighborList::from_csr(offset, index);
+  ASSERT_EQ(list.n_particles(), rows.size());
+  EXPECT_EQ(list.total(), index.size());
+  EXPECT_TRUE(list.is_wide(0));
+  EXPECT_FALSE(list.is_wide(1));
+  EXPECT_FALSE(list.is_wide(3));
+  EXPECT_EQ(list.index_extent, 100000u + 65535u + 1u);
+  EXPECT_EQ(largest_neighbor_index(list), 100000u + 65535u);
+  std::vector<std::uint32_t> copy;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const auto span = list.of(i);
+    EXPECT_EQ(std::vector<std::uint32_t>(span.begin(), span.end()), rows[i]) << "row " << i;
+    const auto all = list.within(i, 1.0);  // unpartitioned: the whole row
+    EXPECT_EQ(std::vector<std::uint32_t>(all.begin(), all.end()), rows[i]) << "row " << i;
+    list.decode(i, copy);
+    EXPECT_EQ(copy, rows[i]) << "row " << i;
+  }
+  std::vector<std::uint32_t> offset2, index2;
+  list.to_csr(offset2, index2);
+  EXPECT_EQ(offset2, offset);
+  EXPECT_EQ(index2, index);
+
+  // Partition at radius 1 (ids = indices): particle 0 at the origin with 20 and 70003 inside, 3
+  // outside; particle 3 at (10, 0, 0) with its odd candidates inside (3 itself at distance 0).
+  // Both runs ascending.
+  const size_t n_local = 100000 + 65536;
+  std::vector<double> x(3 * n_local, 50.0);
+  std::vector<std::uint64_t> ids(n_local);
+  std::iota(ids.begin(), ids.end(), std::uint64_t{0});
+  x[0] = x[1] = x[2] = 0.0;
+  for (std::uint32_t j : {20u, 70003u}) x[3 * j] = 0.5, x[3 * j + 1] = x[3 * j + 2] = 0.0;
+  x[9] = 10.0, x[10] = x[11] = 0.0;
+  for (std::uint32_t j : rows[3])
+    if (j != 3 && j % 2 == 1) x[3 * j] = 10.25, x[3 * j + 1] = x[3 * j + 2] = 0.0;
+  partition_active(list, x.data(), ids, 1.0);
+  const auto p0 = list.of(0);
+  EXPECT_EQ(std::vector<std::uint32_t>(p0.begin(), p0.end()), (std::vector<std::uint32_t>{20, 70003, 3}));
+  EXPECT_EQ(list.within(0, 1.0).size(), 2u);
+  const auto p3 = list.of(3);
+  EXPECT_EQ(std::vector<std::uint32_t>(p3.begin(), p3.end()),
+            (std::vector<std::uint32_t>{1, 3, 5, 7, 9, 11, 13, 15, 17, 2, 4, 6, 8, 10, 12, 14, 16}));
+  EXPECT_EQ(list.within(3, 1.0).size(), 9u);
+  EXPECT_EQ(list.index_extent, 100000u + 65535u + 1u);  // kept by the partition
 }
 
 // state_version changes with every call that may change a species' state (written fields, moved

@@ -32,12 +32,13 @@ Patch patch() {
   for (size_t i = 0; i < n; ++i) p.n.insert(p.n.end(), {0.0, 0.0, 1.0});
   p.kappa.assign(n, 0.1);
   p.boundary.assign(n, 0.0);
-  p.list.offset.push_back(0);
+  std::vector<std::uint32_t> offset{0}, index;
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j)
-      if (j != i) p.list.index.push_back(static_cast<std::uint32_t>(j));
-    p.list.offset.push_back(p.list.index.size());
+      if (j != i) index.push_back(static_cast<std::uint32_t>(j));
+    offset.push_back(static_cast<std::uint32_t>(index.size()));
   }
+  p.list = NeighborList::from_csr(offset, index);
   return p;
 }
 
@@ -119,10 +120,9 @@ TEST(TransitionRules, MergeTakesTheNearestWithTiesToTheLowerId) {
   std::vector<std::uint64_t> ids = {9, 4, 7};
   // Bulk particle 0 at the origin, slightly above, moving down; bulk 1 moving up (away).
   std::vector<double> xb = {0, 0, 0.1, 0, 0, 0.1}, ub = {0, 0, -1, 0, 0, 1};
-  NeighborList cross;
   // Ascending film id: 4 (index 1), 7 (index 2), 9 (index 0).
-  cross.offset = {0, 3, 6};
-  cross.index = {1, 2, 0, 1, 2, 0};
+  const NeighborList cross = NeighborList::from_csr(std::vector<std::uint32_t>{0, 3, 6},
+                                                    std::vector<std::uint32_t>{1, 2, 0, 1, 2, 0});
   std::vector<long> target;
   find_merge_targets(2, xb.data(), ub.data(), xf.data(), nf.data(), uf.data(), ids.data(), cross, 3.0, 0.2, target);
   EXPECT_EQ(target[0], 2);  // the nearest (x = 0.5), not the first in the list (x = +1)
