@@ -216,7 +216,11 @@ TFSPH_AVX2 inline void add_lanes(double& sum, __m256d v, int bits) {
   add_masked_lanes(sum, _mm256_blendv_pd(_mm256_setzero_pd(), v, lane_mask(bits)));
 }
 
-// sum += v[0], v[1], v[2], v[3] in turn, for v already ±0.0 in the lanes to leave out.
+// sum += v[0], v[1], v[2], v[3] in turn, for v already ±0.0 in the lanes to leave out. The loops
+// that get those ±0.0 by masking one coefficient (w or a force coefficient) rely on the other
+// factors being finite in the rejected lanes: true for finite particle fields; a NaN or Inf
+// already in a neighbour's position or velocity (a broken state, which check_film_speeds stops)
+// could then reach a sum the scalar loop leaves it out of.
 TFSPH_AVX2 inline void add_masked_lanes(double& sum, __m256d v) {
   const __m128d lo = _mm256_castpd256_pd128(v), hi = _mm256_extractf128_pd(v, 1);
   double s = sum;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <vector>
@@ -89,6 +90,11 @@ Film make_film() {
 void expect_same_bits(const char* name, size_t size, const std::function<void(double*)>& pass) {
   std::vector<double> wide_out(size, 0.0), vector_out(size, 0.0), scalar_out(size, 0.0);
   const bool avx512 = avx512_loops_allowed();
+  static const bool told = [&] {  // once per binary: say when the wide leg compares AVX2 with itself
+    if (!avx512) std::printf("note: no AVX-512F/VL here (or TFSPH_FILM_SIMD=2): the AVX-512VL build is not exercised\n");
+    return true;
+  }();
+  (void)told;
   simd::avx2_enabled() = true;
   simd::avx512_enabled() = avx512;
   pass(wide_out.data());
