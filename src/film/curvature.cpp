@@ -235,7 +235,7 @@ struct PreliminarySums {
   QuadricSums fit;
 };
 
-// film_operators.cpp's divergence_laplacian_stiffness_blocks and quadric_blocks in one loop: the
+// film_operators.cpp's divergence_laplacian_blocks (with laplacian_stiffness's row sum) and quadric_blocks in one loop: the
 // film rule, the loads of x_j, n_j and A_j once for all four. Each sum takes the lane terms of
 // its own loop, computed by the same operations, in the same order, so all are bitwise those of
 // the separate loops (the two kinds of pair geometry differ: |r~| of r~ = r − (r·n) n for the
@@ -275,7 +275,7 @@ TFSPH_BLOCK_BODY size_t preliminary_blocks_body(const double* x, const double* n
     const __m256d mask = simd::lane_mask(b.bits);
     const __m256d area_j = simd::gather(area, b.j);
     {
-      // Divergence, κ_h and stiffness, as divergence_laplacian_stiffness_blocks.
+      // Divergence, κ_h and stiffness, as divergence_laplacian_blocks and laplacian_stiffness.
       __m256d rt[3];
       const __m256d rt_len = simd::tangential(b.r, c.n, rt);
       const __m256d weight = simd::laplacian_weight(rt_len, H, slope_coefficient, floor);

@@ -297,36 +297,6 @@ double stiffness_scalar(size_t i, std::span<const std::uint32_t> list, const dou
   return sum;
 }
 
-#if TFSPH_FILM_SIMD
-// divergence_laplacian_blocks with the stiffness's row sum as a third: L_ij once for the
-// Laplacian (weight A_j (f_j − f_i)) and the stiffness (weight A_j), each sum taking the lane
-// terms of its own loop in the same order, so all three are bitwise those of their own loops.
-TFSPH_AVX2 size_t divergence_laplacian_stiffness_blocks(const double* x, const double* normal, const double* area,
-                                                        const double* velocity, const double* f,
-                                                        std::span<const std::uint32_t> list, const simd::Centre& c,
-                                                        const FilmKernels& kernel, const double* ui, double fi,
-                                                        double& divergence, double& laplacian, double& stiffness) {
-  const __m256d H = _mm256_set1_pd(kernel.H), slope = _mm256_set1_pd(kernel.spiky_slope_coefficient);
-  const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), f_i = _mm256_set1_pd(fi);
-  const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
-  size_t k = 0;
-  for (; k + 4 <= list.size(); k += 4) {
-    simd::Block b;
-    if (!simd::film_block(x, normal, &list[k], c, b)) continue;
-    __m256d rt[3];
-    const __m256d rt_len = simd::tangential(b.r, c.n, rt);
-    const __m256d area_j = simd::gather(area, b.j);
-    const __m256d weight = simd::laplacian_weight(rt_len, H, slope, floor);
-    simd::add_lanes(laplacian, _mm256_mul_pd(_mm256_mul_pd(area_j, _mm256_sub_pd(simd::gather(f, b.j), f_i)), weight),
-                    b.bits);
-    simd::add_lanes(stiffness, _mm256_mul_pd(area_j, weight), b.bits);
-    int bits = b.bits;
-    const __m256d term = divergence_terms(b, velocity, area_j, rt_len, rt, u, H, slope, bits);
-    if (bits) simd::add_lanes(divergence, term, bits);
-  }
-  return k;
-}
-#endif
 
 }  // namespace
 
@@ -356,30 +326,11 @@ double surface_divergence_laplacian_and_stiffness(size_t n_owned, const double* 
                                                   const double* half_volume, const double* h, const double* velocity,
                                                   const double* f, const NeighborList& neighbors,
                                                   const FilmNeighborRule& rule, double* divergence, double* laplacian) {
-  if (!simd::have_avx2()) {
-    surface_divergence_and_laplacian(n_owned, x, normal, half_volume, h, velocity, f, neighbors, rule, divergence,
-                                     laplacian);
-    return laplacian_stiffness(n_owned, x, normal, half_volume, h, neighbors, rule);
-  }
-  double largest = 0.0;
-#if TFSPH_FILM_SIMD
-  const FilmKernels kernel(rule.support);
-  const std::vector<double> area = particle_areas(neighbor_extent(neighbors, n_owned), half_volume, h);
-  for (size_t i = 0; i < n_owned; ++i) {
-    const double* ui = &velocity[3 * i];
-    double div = 0.0, lap = 0.0, stiff = 0.0;
-    std::span<const std::uint32_t> list = neighbors.within(i, rule.support);
-    simd::Centre c;
-    simd::load_centre(&x[3 * i], &normal[3 * i], rule.support, rule.min_normal_dot, c);
-    list = list.subspan(
-        divergence_laplacian_stiffness_blocks(x, normal, area.data(), velocity, f, list, c, kernel, ui, f[i], div, lap, stiff));
-    // The tails by the three scalar loops (without rims or skip mask).
-    divergence[i] = divergence_scalar(i, list, x, normal, velocity, area.data(), kernel, rule, nullptr, div);
-    laplacian[i] = laplacian_scalar(i, list, x, normal, area.data(), f, kernel, rule, nullptr, lap);
-    largest = std::max(largest, stiffness_scalar(i, list, x, normal, area.data(), kernel, rule, stiff));
-  }
-#endif
-  return largest;
+  // Two walks of the lists; the step itself gets all three (and the curvature fit) from one loop,
+  // compute_divergence_kappa_h_and_curvature (film/curvature.hpp), with the same bits.
+  surface_divergence_and_laplacian(n_owned, x, normal, half_volume, h, velocity, f, neighbors, rule, divergence,
+                                   laplacian);
+  return laplacian_stiffness(n_owned, x, normal, half_volume, h, neighbors, rule);
 }
 
 void surface_divergence_and_laplacian(size_t n_owned, const double* x, const double* normal, const double* half_volume,

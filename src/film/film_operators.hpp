@@ -147,8 +147,9 @@ void surface_divergence_and_laplacian(size_t n_owned, const double* x, const dou
                                       const NeighborList& neighbors, const FilmNeighborRule& rule, double* divergence,
                                       double* laplacian);
 
-// surface_divergence_and_laplacian with laplacian_stiffness (its return value) in the same loop:
-// the three results bitwise those of the separate functions (FilmSolver::begin_step).
+// surface_divergence_and_laplacian, then laplacian_stiffness (its return value): the fallback of
+// the step-start loop (compute_divergence_kappa_h_and_curvature) where it cannot run, with the
+// same bits.
 double surface_divergence_laplacian_and_stiffness(size_t n_owned, const double* x, const double* normal,
                                                   const double* half_volume, const double* h, const double* velocity,
                                                   const double* f, const NeighborList& neighbors,
