@@ -167,6 +167,36 @@ double fit_curvature(size_t i, const QuadricSums& sums, const double* x, const d
 }
 
 #if TFSPH_FILM_SIMD
+// One block's 20 terms of the fit's sums (QuadricSums::add in the lanes), added to acc, each sum
+// taking its four lane terms in list order. w = 0 in the lanes that are not film neighbours (mask),
+// so all 20 of their terms are ±0.0 (the other factors are finite: offsets of real candidates),
+// and x + (±0.0) = x for every sum here: each starts at +0.0 and so is never −0.0 (add_lanes in
+// film_simd.hpp).
+TFSPH_BLOCK_BODY void add_quadric_block(const simd::Block& b, const simd::Centre& c, const __m256d E1[3],
+                                        const __m256d E2[3], __m256d area_j, __m256d mask, __m256d H,
+                                        __m256d slope_coefficient, __m256d acc[5]) {
+  const __m256d half = _mm256_set1_pd(0.5), sign = _mm256_set1_pd(-0.0);
+  __m256d d[3];
+  for (int q = 0; q < 3; ++q) d[q] = _mm256_sub_pd(b.xj[q], c.x[q]);  // = −r_ij
+  const __m256d xi1 = simd::dot3(d, E1), xi2 = simd::dot3(d, E2), z = simd::dot3(d, c.n);
+  const __m256d r = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(xi1, xi1), _mm256_mul_pd(xi2, xi2)));
+  const __m256d slope = _mm256_xor_pd(simd::spiky_derivative(r, H, slope_coefficient), sign);
+  const __m256d w = _mm256_and_pd(_mm256_mul_pd(area_j, slope), mask);
+  const __m256d u1 = _mm256_div_pd(xi1, H), u2 = _mm256_div_pd(xi2, H);
+  const __m256d basis[5] = {u1, u2, _mm256_mul_pd(_mm256_mul_pd(half, u1), u1), _mm256_mul_pd(u1, u2),
+                            _mm256_mul_pd(_mm256_mul_pd(half, u2), u2)};
+  __m256d term[20];
+  int q = 0;
+  for (int col = 0; col < 5; ++col) {
+    const __m256d wc = _mm256_mul_pd(w, basis[col]);
+    for (int row = col; row < 5; ++row) term[q++] = _mm256_mul_pd(wc, basis[row]);
+  }
+  const __m256d wz = _mm256_div_pd(_mm256_mul_pd(w, z), H);
+  for (int row = 0; row < 5; ++row) term[15 + row] = _mm256_mul_pd(wz, basis[row]);
+  for (int g = 0; g < 5; ++g)
+    acc[g] = simd::add_transposed(acc[g], term[4 * g], term[4 * g + 1], term[4 * g + 2], term[4 * g + 3]);
+}
+
 // QuadricSums::add for the candidates four at a time (film_simd.hpp): the same per-pair arithmetic
 // in the lanes, then each of the 20 sums adds its four terms in list order. Returns how many
 // candidates it took.
@@ -175,7 +205,6 @@ TFSPH_BLOCK_BODY size_t quadric_blocks_body(const double* x, const double* norma
                                             const double e1[3], const double e2[3], const FilmKernels& kernel,
                                             QuadricSums& sums) {
   const __m256d H = _mm256_set1_pd(kernel.H), slope_coefficient = _mm256_set1_pd(kernel.spiky_slope_coefficient);
-  const __m256d half = _mm256_set1_pd(0.5), sign = _mm256_set1_pd(-0.0);
   const __m256d E1[3] = {_mm256_set1_pd(e1[0]), _mm256_set1_pd(e1[1]), _mm256_set1_pd(e1[2])};
   const __m256d E2[3] = {_mm256_set1_pd(e2[0]), _mm256_set1_pd(e2[1]), _mm256_set1_pd(e2[2])};
   __m256d acc[5];
@@ -184,28 +213,7 @@ TFSPH_BLOCK_BODY size_t quadric_blocks_body(const double* x, const double* norma
   for (; k + 4 <= list.size(); k += 4) {
     simd::Block b;
     if (!simd::film_block(x, normal, &list[k], c, b)) continue;
-    __m256d d[3];
-    for (int q = 0; q < 3; ++q) d[q] = _mm256_sub_pd(b.xj[q], c.x[q]);  // = −r_ij
-    const __m256d xi1 = simd::dot3(d, E1), xi2 = simd::dot3(d, E2), z = simd::dot3(d, c.n);
-    const __m256d r = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(xi1, xi1), _mm256_mul_pd(xi2, xi2)));
-    const __m256d slope = _mm256_xor_pd(simd::spiky_derivative(r, H, slope_coefficient), sign);
-    // w = 0 in the lanes that are not film neighbours, so all 20 of their terms are ±0.0 (the
-    // other factors are finite: offsets of real candidates), and x + (±0.0) = x for every sum
-    // here: each starts at +0.0 and so is never −0.0 (add_lanes in film_simd.hpp).
-    const __m256d w = _mm256_and_pd(_mm256_mul_pd(simd::gather(area, b.j), slope), simd::lane_mask(b.bits));
-    const __m256d u1 = _mm256_div_pd(xi1, H), u2 = _mm256_div_pd(xi2, H);
-    const __m256d basis[5] = {u1, u2, _mm256_mul_pd(_mm256_mul_pd(half, u1), u1), _mm256_mul_pd(u1, u2),
-                              _mm256_mul_pd(_mm256_mul_pd(half, u2), u2)};
-    __m256d term[20];
-    int q = 0;
-    for (int col = 0; col < 5; ++col) {
-      const __m256d wc = _mm256_mul_pd(w, basis[col]);
-      for (int row = col; row < 5; ++row) term[q++] = _mm256_mul_pd(wc, basis[row]);
-    }
-    const __m256d wz = _mm256_div_pd(_mm256_mul_pd(w, z), H);
-    for (int row = 0; row < 5; ++row) term[15 + row] = _mm256_mul_pd(wz, basis[row]);
-    for (int g = 0; g < 5; ++g)
-      acc[g] = simd::add_transposed(acc[g], term[4 * g], term[4 * g + 1], term[4 * g + 2], term[4 * g + 3]);
+    add_quadric_block(b, c, E1, E2, simd::gather(area, b.j), simd::lane_mask(b.bits), H, slope_coefficient, acc);
     sums.count += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(b.bits)));
   }
   for (int g = 0; g < 5; ++g) _mm256_storeu_pd(&sums.s[4 * g], acc[g]);
@@ -250,7 +258,7 @@ TFSPH_BLOCK_BODY size_t preliminary_blocks_body(const double* x, const double* n
   const __m256d H = _mm256_set1_pd(kernel.H), slope_coefficient = _mm256_set1_pd(kernel.spiky_slope_coefficient);
   const __m256d floor = _mm256_set1_pd(kernel.laplacian_floor), h_i = _mm256_set1_pd(hi);
   const __m256d u[3] = {_mm256_set1_pd(ui[0]), _mm256_set1_pd(ui[1]), _mm256_set1_pd(ui[2])};
-  const __m256d half = _mm256_set1_pd(0.5), sign = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd();
+  const __m256d zero = _mm256_setzero_pd();
   const __m256d E1[3] = {_mm256_set1_pd(e1[0]), _mm256_set1_pd(e1[1]), _mm256_set1_pd(e1[2])};
   const __m256d E2[3] = {_mm256_set1_pd(e2[0]), _mm256_set1_pd(e2[1]), _mm256_set1_pd(e2[2])};
   // The three operator sums as the lanes of one vector (lane 3 unused), added by one transpose:
@@ -289,25 +297,7 @@ TFSPH_BLOCK_BODY size_t preliminary_blocks_body(const double* x, const double* n
                                        _mm256_and_pd(stiffness, mask), zero);
     }
     // The fit, as quadric_blocks.
-    __m256d d[3];
-    for (int q = 0; q < 3; ++q) d[q] = _mm256_sub_pd(b.xj[q], c.x[q]);  // = −r_ij
-    const __m256d xi1 = simd::dot3(d, E1), xi2 = simd::dot3(d, E2), z = simd::dot3(d, c.n);
-    const __m256d r = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(xi1, xi1), _mm256_mul_pd(xi2, xi2)));
-    const __m256d slope = _mm256_xor_pd(simd::spiky_derivative(r, H, slope_coefficient), sign);
-    const __m256d w = _mm256_and_pd(_mm256_mul_pd(area_j, slope), mask);
-    const __m256d u1 = _mm256_div_pd(xi1, H), u2 = _mm256_div_pd(xi2, H);
-    const __m256d basis[5] = {u1, u2, _mm256_mul_pd(_mm256_mul_pd(half, u1), u1), _mm256_mul_pd(u1, u2),
-                              _mm256_mul_pd(_mm256_mul_pd(half, u2), u2)};
-    __m256d term[20];
-    int q = 0;
-    for (int col = 0; col < 5; ++col) {
-      const __m256d wc = _mm256_mul_pd(w, basis[col]);
-      for (int row = col; row < 5; ++row) term[q++] = _mm256_mul_pd(wc, basis[row]);
-    }
-    const __m256d wz = _mm256_div_pd(_mm256_mul_pd(w, z), H);
-    for (int row = 0; row < 5; ++row) term[15 + row] = _mm256_mul_pd(wz, basis[row]);
-    for (int g = 0; g < 5; ++g)
-      acc[g] = simd::add_transposed(acc[g], term[4 * g], term[4 * g + 1], term[4 * g + 2], term[4 * g + 3]);
+    add_quadric_block(b, c, E1, E2, area_j, mask, H, slope_coefficient, acc);
     count += static_cast<size_t>(__builtin_popcount(static_cast<unsigned>(b.bits)));
   }
   for (int g = 0; g < 5; ++g) _mm256_storeu_pd(&sums.fit.s[4 * g], acc[g]);
