@@ -31,7 +31,7 @@ class ExactAccumulator {
     const unsigned position = biased == 0 ? 0u : biased - 1u;
     const unsigned k = position >> 5, shift = position & 31u;
     const std::uint64_t low = mantissa << shift;                                   // bits 0..63 of the shifted value
-    const std::uint64_t high = shift == 0 ? 0 : mantissa >> (64u - shift);         // bits 64..84
+    const std::uint64_t high = shift == 0 ? 0 : mantissa >> (64u - shift);         // bits 64..83
     const auto negate = -static_cast<std::int64_t>(bits >> 63);                      // 0 or −1
     // Limbs take 32-bit digits; (d ^ negate) − negate is d or −d.
     limb_[k] += (static_cast<std::int64_t>(low & 0xffffffffu) ^ negate) - negate;

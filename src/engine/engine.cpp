@@ -172,7 +172,7 @@ void Engine::rebalance() {
       const bool lists_valid = sp->neighbors.n_particles() == sp->particles.n_owned();
       for (size_t i = 0; i < sp->particles.n_owned(); ++i) {
         positions.insert(positions.end(), x + 3 * i, x + 3 * i + 3);
-        weights.push_back(1 + (lists_valid ? sp->neighbors.of(i).size() : 0));
+        weights.push_back(1 + (lists_valid ? sp->neighbors.count(i) : 0));
       }
     }
     decomposition_.build(positions, weights);

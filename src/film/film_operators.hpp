@@ -97,8 +97,8 @@ struct FilmKernels {
 };
 
 // 1 + the largest local index in the lists (at least n_owned): how far per-particle tables built
-// for a pass must reach into the ghosts. Known from the partition for the engine's film lists
-// (NeighborList::index_extent), else a scan of every list.
+// for a pass must reach into the ghosts. Set by every list builder and kept by the partition
+// (NeighborList::index_extent); the scan is for a list whose extent was reset by hand.
 inline size_t neighbor_extent(const NeighborList& neighbors, size_t n_owned) {
   size_t extent = neighbors.index_extent;
   if (extent == 0 && neighbors.total() != 0) extent = static_cast<size_t>(largest_neighbor_index(neighbors)) + 1;

@@ -140,20 +140,16 @@ void NeighborList::to_csr(std::vector<std::uint32_t>& offsets, std::vector<std::
   offsets = offset;
   if (offsets.empty()) offsets.push_back(0);
   indices.resize(total());
-  std::vector<std::uint32_t> row;
   for (size_t i = 0; i < n_particles(); ++i) {
-    decode(i, row);
+    const std::span<const std::uint32_t> row = of(i);
     std::copy(row.begin(), row.end(), indices.begin() + offset[i]);
   }
 }
 
 std::uint32_t largest_neighbor_index(const NeighborList& neighbors) {
   std::uint32_t largest = 0;
-  std::vector<std::uint32_t> row;
-  for (size_t i = 0; i < neighbors.n_particles(); ++i) {
-    neighbors.decode(i, row);
-    for (std::uint32_t j : row) largest = j > largest ? j : largest;
-  }
+  for (size_t i = 0; i < neighbors.n_particles(); ++i)
+    for (std::uint32_t j : neighbors.of(i)) largest = j > largest ? j : largest;
   return largest;
 }
 

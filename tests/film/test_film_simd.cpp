@@ -321,7 +321,7 @@ TEST(FilmSimd, ActivePrefixGivesTheSameBits) {
     NeighborList full = NeighborList::from_csr(offset, index);
     partition_active(f.list, f.x.data(), f.ids, f.rule.support);
     expect_partitioned(f, full, f.list);
-    // The extent the passes size their tables by comes from the partition, equal to a scan.
+    // The extent the passes size their tables by (set by the list builder, kept by the partition) equals a scan.
     full.index_extent = 0;
     EXPECT_EQ(f.list.index_extent, 1 + *std::max_element(index.begin(), index.end()));
     EXPECT_EQ(neighbor_extent(f.list, f.n), neighbor_extent(full, f.n));
