@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/random.hpp"
+#include "film_pass_arrays.hpp"
 #include "film/curvature.hpp"
 #include "film/pressure.hpp"
 #include "film/film_forces.hpp"
@@ -29,13 +30,8 @@ using namespace tfsph;
 
 namespace {
 
-struct Film {
-  size_t n = 0;
-  std::vector<double> x, normal, velocity, V, h, mass, pressure, gamma, vorticity, surfactant;
-  std::vector<std::uint64_t> ids;
-  NeighborList list;
+struct Film : FilmPassArrays {
   NeighborList scratch;  // a copy for BM_Partition to reorder
-  FilmNeighborRule rule{0.0, 0.2};
 };
 
 // One film per (particles, radius), kept between benchmarks.
@@ -161,21 +157,7 @@ void BM_Diffusion(benchmark::State& s) {
 }
 void BM_Forces(benchmark::State& s) {
   run(s, [](const Film& f, double* out) {
-    FilmForceInput in;
-    in.n_owned = f.n;
-    in.x = f.x.data();
-    in.normal = f.normal.data();
-    in.velocity = f.velocity.data();
-    in.half_volume = f.V.data();
-    in.mass = f.mass.data();
-    in.h = f.h.data();
-    in.pressure = f.pressure.data();
-    in.gamma = f.gamma.data();
-    in.vorticity = f.vorticity.data();
-    in.neighbors = &f.list;
-    in.rule = f.rule;
-    in.viscosity = 1e-3;
-    in.vorticity_confinement = 1.0;
+    const FilmForceInput in = film_force_input(f, f.list);
     std::fill(out, out + 3 * f.n, 0.0);
     add_tangential_forces(in, kPressureForce | kViscousForce | kVorticityForce, out);
   });

@@ -115,7 +115,7 @@ void NeighborList::decode(size_t i, std::vector<std::uint32_t>& out) const {
     const std::uint32_t* w = wide.data() + (b & ~kWideFlag);
     std::copy(w, w + n, out.begin());
   } else {
-    for (size_t k = 0; k < n; ++k) out[k] = b + delta[offset[i] + k];
+    decode_scalar(b, delta.data() + offset[i], n, out.data());  // `out` has no padding: exact length
   }
 }
 

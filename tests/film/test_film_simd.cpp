@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/random.hpp"
+#include "film_pass_arrays.hpp"
 #include "film/curvature.hpp"
 #include "film/film_forces.hpp"
 #include "film/film_operators.hpp"
@@ -29,13 +30,7 @@
 namespace tfsph {
 namespace {
 
-struct Film {
-  size_t n = 0;
-  std::vector<double> x, normal, velocity, V, h, mass, pressure, gamma, vorticity, surfactant;
-  std::vector<std::uint64_t> ids;
-  NeighborList list;
-  FilmNeighborRule rule{0.0, 0.2};
-};
+using Film = FilmPassArrays;
 
 Film make_film() {
   Film f;
@@ -123,25 +118,6 @@ size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
   return differ;
 }
 
-// The force pass's input for a test film with the given lists.
-FilmForceInput force_input(const Film& f, const NeighborList& list) {
-  FilmForceInput in;
-  in.n_owned = f.n;
-  in.x = f.x.data();
-  in.normal = f.normal.data();
-  in.velocity = f.velocity.data();
-  in.half_volume = f.V.data();
-  in.mass = f.mass.data();
-  in.h = f.h.data();
-  in.pressure = f.pressure.data();
-  in.gamma = f.gamma.data();
-  in.vorticity = f.vorticity.data();
-  in.neighbors = &list;
-  in.rule = f.rule;
-  in.viscosity = 1e-3;
-  in.vorticity_confinement = 1.0;
-  return in;
-}
 
 TEST(FilmSimd, EveryPassGivesTheScalarBits) {
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar loops run";
@@ -227,7 +203,7 @@ TEST(FilmSimd, EveryPassGivesTheScalarBits) {
   for (unsigned terms : {unsigned{kAllTangentialForces}, unsigned{kPressureForce}, unsigned{kMarangoniForce},
                          unsigned{kViscousForce}, unsigned{kVorticityForce}}) {
     expect_same_bits("forces", 3 * n, [&](double* out) {
-      add_tangential_forces(force_input(f, f.list), terms, out);
+      add_tangential_forces(film_force_input(f, f.list), terms, out);
     });
   }
 }
@@ -268,7 +244,7 @@ std::vector<double> all_passes(const Film& f, const NeighborList& list) {
     diffuse_fields(n, f.x.data(), f.normal.data(), f.V.data(), f.h.data(), list, f.rule, 1e-3, fields);
   });
   take(3 * n, [&](double* o) {
-    add_tangential_forces(force_input(f, list), kAllTangentialForces, o);
+    add_tangential_forces(film_force_input(f, list), kAllTangentialForces, o);
   });
   return out;
 }
