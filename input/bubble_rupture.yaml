@@ -3,16 +3,19 @@
 # within 6 cm go to the bulk solver with an inward push, the gas pressure switches off
 # (FilmSolver::open_bubbles), and the hole's edge retracts; particles whose |2κ_c| exceeds κ0 or
 # that lose their film neighbours follow into the bulk, and so do the hole's edge particles at
-# random (transitions.edge_erosion_speed), so the torn film becomes bulk that its surface tension
-# draws into elongated clumps, a few threads and droplets. Taylor–Culick predicts an edge speed v_TC =
+# random (transitions.edge_erosion_speed), so the torn film becomes bulk that tears (its tension
+# limited, bulk.tensile_pressure_limit) into threads along the hole's edge, droplets and clumps
+# that join into networks as the bubble contracts. Taylor–Culick predicts an edge speed v_TC =
 # √(2γ0/(ρ·2h0)) = 0.2 m/s (docs/validation/rupture.md; film.edge_tension adds the free-edge
 # pull the paper's model lacks; Perlin noise makes the film uneven).
-# NOT Taylor–Culick: with the erosion the edge moves at 1.8–2.5 v_TC (retraction plus erosion);
+# NOT Taylor–Culick: with the erosion the edge moves at 1.8–2.2 v_TC (retraction plus erosion);
 # -set transitions.edge_erosion_speed=0 turns it off and recovers the earlier 0.46–0.66 v_TC
 # (4000 particles; 0.50–0.66 v_TC at 10,000; docs/validation/rupture.md). Measure:
 #   /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture --refit
 #   /usr/bin/python3 tools/rupture_structures.py out/bubble_rupture   (filaments and droplets)
-#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 1212 steps: 6.5 min at 1 rank, 11 min wall at 2 ranks on a shared 2-core machine)
+#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 850 steps: 77 s at 1 rank, 42 s at 2 ranks on the idle 2-core machine)
+# Four times the particles (40,000; 1.2 s in 336 s on 2 ranks; twice the filaments and droplets):
+#   -set scene.film_particles=40000 -set scene.bulk.spacing=0.00635 -set bulk.density=0.1534
 schema_version: 1
 run:
   end_time: 1.6             # s: the edge travels 0.3 m at the Taylor–Culick speed
@@ -61,15 +64,18 @@ bulk:
   # carries 2m = 2ρh0·4πR²/N = 1.57e-7 kg, which fills one bulk lattice cell of 12.7 mm at
   # 0.0767 kg/m³. With 1000 kg/m³ the fragments' cohesion (∝ 1/(ρ0 ρ)) vanishes and they fly apart singly.
   density: 0.0767           # kg/m³
-  # Sound speed: NOT above the fastest flow. The freshly eroded bulk is pulled by the tension of
-  # its sheet to p99 speeds of 0.5–1.2 m/s (frame maxima ~1.2 m/s, up to 1.7 m/s), so the bulk is
-  # locally transonic; c = 2 m/s only raises those speeds (they scale with ρ0c², the tensile
-  # pressure) at 2.4× the steps (docs/validation/rupture.md, "The torn film").
+  # Sound speed: with the tension limited (below) the fastest bulk particles move at 0.4–0.6 m/s
+  # (frame maxima), Mach ≤ 0.6; with the full tension they reached 1.2–1.7 m/s, transonic, and a
+  # larger c only raised them (they scale with ρ0c², the tensile pressure; docs/validation/rupture.md).
   sound_speed: 1.0          # m/s
   # A sheet of bulk one particle thick has a density deficit; with negative pressures kept
-  # (no clamp, like the authors' state equation (n/n0)^5 − 1 ≥ −1) it pulls itself into threads
-  # and drops; clamped, a torn patch only contracts as a whole (docs/validation/rupture.md).
+  # (no clamp, like the authors' state equation (n/n0)^5 − 1 ≥ −1) it tears into threads and
+  # drops; clamped, the eroded bulk stays one connected sheet (docs/validation/rupture.md).
   clamp_negative_pressure: false
+  # The tension limited to 0.15 ρ0c² (a tfsph addition): the full tension (1) pulls the torn sheet
+  # into thick clumps (2–3 filaments per frame), 0.03 leaves patches, 0.1–0.2 tear it into
+  # threads along the hole's edge (4–10 per frame over 0.2–1 s; docs/validation/rupture.md).
+  tensile_pressure_limit: 0.15
   viscosity: 1.0e-3         # Pa·s
   surface_tension: 1.0e-5   # N/m, the film's
   kernel_radius: 2.3
@@ -92,7 +98,7 @@ transitions:
   # the front speed: a straight edge's front moves at 0.8–0.9 v_e on a static lattice, and in this
   # run the eroded front moves at ≈ 0.5 v_e relative to the film (eroded area per time / hole
   # perimeter), so 1 m/s is ≈ 2.5 v_TC of erosion. It opens the bubble within the run into bulk
-  # clusters (mostly thick elongated clumps, a few threads, tens of droplets); at v_e = 0.2 m/s the
+  # clusters (threads along the edge, droplets, clumps); at v_e = 0.2 m/s (full tension) the
   # bulk gathers into a ring of arcs around the hole (docs/validation/rupture.md, "The torn film"). 0: off.
   edge_erosion_speed: 1.0   # m/s
   puncture:

@@ -144,6 +144,53 @@ def classify(x, link, spacing):
     return labels, out
 
 
+# Strand thresholds: a particle is thread-like when its same-cluster neighbours within
+# STRAND_RADIUS Δx_b lie along a line (the second principal variance ≤ STRAND_MAX_RATIO × the
+# first). On lattices of spacing 1 at radius 3: a thread 0, a 2-wide ribbon 0.08, a 2 × 2 rope
+# 0.10, a 3-wide ribbon 0.21–0.25, a 3 × 2 rope 0.26–0.28, a 4-wide ribbon 0.33–0.44, a flat
+# sheet 0.33–1; 0.29 lies between the 3-wide and the 4-wide. A network's junctions fail (three
+# directions). The strands are the connected thread-like parts of L ≥ MIN_LENGTH Δx_b.
+STRAND_RADIUS = 3.0
+STRAND_MAX_RATIO = 0.29
+
+
+def strands(x, link, spacing, labels=None):
+    """The threads of x including those inside networks: one dict (n, length, slenderness) per
+    strand. A network of threads (a web) is one cluster that classify() calls a sheet; here its
+    junction particles drop out and its branches count one by one."""
+    if len(x) == 0:
+        return []
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    if labels is None:
+        labels = clusters(x, link)[0]
+    graph = clusters(x, link)[1]
+    tree = cKDTree(x)
+    threadlike = np.zeros(len(x), dtype=bool)
+    for i, near in enumerate(tree.query_ball_point(x, STRAND_RADIUS * spacing)):
+        near = [j for j in near if labels[j] == labels[i]]
+        if len(near) < 3:
+            continue
+        c = x[near] - x[near].mean(axis=0)
+        w = np.linalg.eigvalsh(c.T @ c / len(near))
+        threadlike[i] = w[1] <= STRAND_MAX_RATIO * w[2]
+    idx = np.flatnonzero(threadlike)
+    if len(idx) == 0:
+        return []
+    sub = graph[idx][:, idx]
+    _, sub_labels = connected_components(sub, directed=False)
+    out = []
+    for lab in np.unique(sub_labels):
+        members = np.flatnonzero(sub_labels == lab)
+        if len(members) < 2:
+            continue
+        length, _ = geodesic_path(sub[members][:, members])
+        if length >= MIN_LENGTH * spacing:
+            out.append(dict(n=len(members), length=length, slenderness=len(members) * spacing / length))
+    return out
+
+
 def structures(x, link, spacing):
     """One dict per cluster of x (see classify)."""
     return classify(x, link, spacing)[1]
@@ -179,10 +226,11 @@ def main():
     rows = []
     print(f"# link {link*1e3:.1f} mm ({args.link} x bulk spacing {spacing*1e3:.1f} mm); filament: L >= {MIN_LENGTH*spacing*1e3:.0f} mm, "
           f"n dx_b / L <= {MAX_SLENDERNESS}, p90 distance from the path <= {MAX_SPREAD} dx_b")
-    print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film")
+    print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film  strands  in_strands  strand_n_dx/L")
     for path in frames:
         t, xf, xb = load(path)
-        s = structures(xb, link, spacing)
+        labels, s = classify(xb, link, spacing)
+        st = strands(xb, link, spacing, labels)
         fil = [c for c in s if c["kind"] == "filament"]
         sheets = [c for c in s if c["kind"] == "sheet"]
         drop = [c for c in s if c["kind"] == "droplet"]
@@ -195,10 +243,11 @@ def main():
         row = dict(t=t, film=len(xf), bulk=len(xb), filaments=len(fil), droplets=len(drop), singles=single,
                    in_filaments=sum(c["n"] for c in fil), longest=max([c["length"] for c in fil], default=0.0),
                    largest_droplet=max([c["n"] for c in drop], default=0), sheets=len(sheets),
-                   in_sheets=sum(c["n"] for c in sheets), detached=detached)
+                   in_sheets=sum(c["n"] for c in sheets), strands=len(st), in_strands=sum(c["n"] for c in st),
+                   strand_width=float(np.median([c["slenderness"] for c in st])) if st else 0.0, detached=detached)
         rows.append(row)
         print(f"{t:6.3f} {row['film']:6d} {row['bulk']:6d} {row['filaments']:5d} {row['droplets']:5d} {single:5d} "
-              f"{row['in_filaments']:6d} {row['longest']:8.3f} {row['largest_droplet']:5d} {row['sheets']:3d}({row['in_sheets']:5d}) {detached:5d}")
+              f"{row['in_filaments']:6d} {row['longest']:8.3f} {row['largest_droplet']:5d} {row['sheets']:3d}({row['in_sheets']:5d}) {detached:5d} {row['strands']:5d} {row['in_strands']:6d} {row['strand_width']:5.2f}")
     if args.csv:
         with open(args.csv, "w") as f:
             f.write(",".join(rows[0].keys()) + "\n")
@@ -214,6 +263,7 @@ def main():
         ax.plot(t, [r["droplets"] for r in rows], "s-", label="droplets (≥ 2 particles)")
         ax.plot(t, [r["singles"] for r in rows], "^-", label="single bulk particles")
         ax.plot(t, [r["sheets"] for r in rows], "d-", label="long non-threads (clumps, sheets, networks)")
+        ax.plot(t, [r["strands"] for r in rows], "v-", label="strands (threads, also inside networks)")
         ax.set_xlabel("t [s]")
         ax.set_ylabel("count")
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)

@@ -37,6 +37,8 @@ void compute_bulk_pressure(size_t n, const double* density, const BulkParams& pa
       p = rho0 * c2 / k * (std::pow(ratio, k) - 1.0);
     }
     if (params.clamp_negative_pressure) p = std::max(p, 0.0);
+    // τ = 1 changes nothing (ρ/ρ0 − 1 >= −1 exactly, so the linear p >= −ρ0c²; Tait's >= −ρ0c²/k).
+    p = std::max(p, -params.tensile_pressure_limit * rho0 * c2);
     pressure[i] = p;
   }
 }

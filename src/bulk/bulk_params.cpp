@@ -4,6 +4,7 @@
 #include <string>
 
 #include "config/deck.hpp"
+#include "config/deck_schema.hpp"
 #include "core/error.hpp"
 
 namespace tfsph {
@@ -15,6 +16,12 @@ BulkParams bulk_params_from_deck(const Deck& deck) {
   p.state_equation = deck.string("bulk.state_equation") == "tait" ? StateEquation::kTait : StateEquation::kLinear;
   p.tait_exponent = deck.real("bulk.tait_exponent");
   p.clamp_negative_pressure = deck.boolean("bulk.clamp_negative_pressure");
+  p.tensile_pressure_limit = deck.real("bulk.tensile_pressure_limit");
+  // A limit below 1 under the clamp would be silently ignored: the clamp already takes p >= 0.
+  if (p.clamp_negative_pressure && p.tensile_pressure_limit < 1.0)
+    fail(deck.origin("bulk.tensile_pressure_limit") + ": bulk.tensile_pressure_limit = " +
+         shortest_real(p.tensile_pressure_limit) +
+         " limits negative pressures, but bulk.clamp_negative_pressure is true (p >= 0): set it to false");
   p.viscosity = deck.real("bulk.viscosity");
   p.surface_tension = deck.real("bulk.surface_tension");
   p.surface_tension_calibration = deck.real("bulk.surface_tension_calibration");
@@ -43,6 +50,8 @@ void validate_bulk_params(const BulkParams& p) {
   require(std::isfinite(p.density) && p.density > 0, "bulk.density must be > 0 (kg/m³)");
   require(std::isfinite(p.sound_speed) && p.sound_speed > 0, "bulk.sound_speed must be > 0 (m/s)");
   require(std::isfinite(p.tait_exponent) && p.tait_exponent >= 1, "bulk.tait_exponent must be >= 1");
+  require(std::isfinite(p.tensile_pressure_limit) && p.tensile_pressure_limit >= 0 && p.tensile_pressure_limit <= 1,
+          "bulk.tensile_pressure_limit must be in [0, 1] (a fraction of ρ0c²)");
   require(std::isfinite(p.viscosity) && p.viscosity >= 0, "bulk.viscosity must be >= 0 (Pa·s)");
   require(std::isfinite(p.surface_tension) && p.surface_tension >= 0, "bulk.surface_tension must be >= 0 (N/m)");
   require(std::isfinite(p.surface_tension_calibration) && p.surface_tension_calibration > 0,

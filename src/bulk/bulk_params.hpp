@@ -8,7 +8,8 @@
 // c (bulk.sound_speed) is a numerical sound speed: take it >= 10× the largest flow speed and with
 // ρ0c² >= 50× the cohesive pressure 8 s γ/H (docs/validation/bulk.md), so the
 // density varies by about 1% (weakly compressible SPH). Negative pressures are clamped to zero by
-// default (free surfaces have a density deficit; a tensile pressure there clumps particles).
+// default (free surfaces have a density deficit; a tensile pressure there clumps particles);
+// unclamped, bulk.tensile_pressure_limit τ bounds the tension at −τ ρ0c².
 //
 // Viscosity is the physical dynamic viscosity μ [Pa·s] in Morris et al.'s (1997) laminar form.
 //
@@ -32,6 +33,10 @@ struct BulkParams {
   StateEquation state_equation = StateEquation::kLinear;
   double tait_exponent = 7.0;            // k (dimensionless)
   bool clamp_negative_pressure = true;
+  // τ (dimensionless, a fraction of the stiffness ρ0c²): without the clamp, tension is limited
+  // to p >= −τ ρ0c². 1 is no limit (the linear law's own floor is −ρ0c², Tait's −ρ0c²/k); a
+  // torn sheet one particle thick tears into threads near 0.1 (docs/validation/rupture.md).
+  double tensile_pressure_limit = 1.0;
   double viscosity = 1e-3;               // μ [Pa·s]
   double surface_tension = 0.072;        // γ [N/m]
   double surface_tension_calibration = 0.49; // s (dimensionless), see above

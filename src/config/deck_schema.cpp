@@ -195,6 +195,7 @@ std::vector<KeySpec> declare_schema() {
     choice ("bulk.state_equation",     {"linear", "tait"}, "linear", "linear: p = ρ₀c²(ρ/ρ₀ − 1), eq. (18) with α_p = ρ₀c²; tait: p = (ρ₀c²/k)((ρ/ρ₀)^k − 1)"),
     real   ("bulk.tait_exponent",      "1", "7", ">= 1", "k", "exponent of the Tait state equation (dimensionless)"),
     boolean("bulk.clamp_negative_pressure", "true", "clamp negative pressures to zero (free surfaces have a density deficit)"),
+    real   ("bulk.tensile_pressure_limit", "1", "1", "[0, 1]", "τ", "without the clamp, the tension is limited to p >= −τ ρ₀c² (dimensionless, a fraction of the stiffness ρ₀c²; not in the paper); 1: no limit beyond the state equation's own (−ρ₀c² linear, −ρ₀c²/k Tait); below 1 needs bulk.clamp_negative_pressure: false (an error otherwise); the bubble_rupture deck's torn sheet tears into threads at 0.1 (docs/validation/rupture.md)"),
     real   ("bulk.viscosity",          "Pa·s", "1e-3", ">= 0", "μ", "dynamic viscosity (Morris et al. 1997 form)"),
     real   ("bulk.surface_tension",    "N/m", "0.072", ">= 0", "γ", "surface tension (Akinci et al. 2013 cohesion + curvature)"),
     real   ("bulk.surface_tension_calibration", "1", "0.49", "> 0", "s", "Akinci's γ_A = s·γ/(4ρ₀²H²J), J = 21/28160 (Kirkwood–Buff); s is calibrated by the Laplace test, docs/validation/bulk.md (dimensionless)"),

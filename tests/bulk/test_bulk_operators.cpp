@@ -3,12 +3,15 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "bulk/bulk_kernels.hpp"
 #include "bulk/bulk_operators.hpp"
 #include "bulk/bulk_params.hpp"
 #include "bulk/bulk_time_step.hpp"
+#include "config/deck.hpp"
+#include "core/error.hpp"
 #include "core/random.hpp"
 
 namespace tfsph {
@@ -137,6 +140,62 @@ TEST(BulkOperators, StateEquations) {
   EXPECT_NEAR(pressure[2], 1000.0 * 25 / 7 * (std::pow(1.01, 7) - 1), 1e-9);
   // Tait and linear agree to first order: 25000·0.01 = 250, Tait 250·(1 + 3·0.01 + ...).
   EXPECT_NEAR(pressure[2], 250.0, 0.04 * 250.0);
+}
+
+TEST(BulkOperators, TensilePressureLimitIsAFloorAtMinusTauRho0C2) {
+  // ρ0 c² = 25000 Pa; densities from empty (the linear law's own floor −ρ0c²) to compressed.
+  BulkParams p;
+  p.density = 1000;
+  p.sound_speed = 5;
+  p.clamp_negative_pressure = false;
+  const double rho[5] = {0.0, 500.0, 990.0, 1000.0, 1010.0};
+  double unlimited[5], limited[5];
+  compute_bulk_pressure(5, rho, p, unlimited);
+  EXPECT_EQ(unlimited[0], -25000.0);
+  p.tensile_pressure_limit = 0.1;  // floor −2500 Pa: cuts the 500 and 0 kg/m³ rows only
+  compute_bulk_pressure(5, rho, p, limited);
+  EXPECT_EQ(limited[0], -2500.0);
+  EXPECT_EQ(limited[1], -2500.0);   // unlimited −12500
+  EXPECT_EQ(limited[2], unlimited[2]);  // −250, above the floor
+  EXPECT_EQ(limited[3], 0.0);
+  EXPECT_EQ(limited[4], unlimited[4]);
+  p.tensile_pressure_limit = 0.0;  // τ = 0 is the clamp
+  compute_bulk_pressure(5, rho, p, limited);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(limited[i], 0.0);
+  // Tait: its own floor −ρ0c²/k lies above −τρ0c² for τ > 1/k, so τ = 0.5 changes nothing, 0.1 cuts.
+  p.state_equation = StateEquation::kTait;
+  p.tensile_pressure_limit = 1.0;
+  compute_bulk_pressure(5, rho, p, unlimited);
+  EXPECT_NEAR(unlimited[0], -25000.0 / 7, 1e-9);
+  p.tensile_pressure_limit = 0.5;
+  compute_bulk_pressure(5, rho, p, limited);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(limited[i], unlimited[i]);
+  p.tensile_pressure_limit = 0.1;
+  compute_bulk_pressure(5, rho, p, limited);
+  EXPECT_EQ(limited[0], -2500.0);
+  EXPECT_EQ(limited[2], unlimited[2]);
+}
+
+TEST(BulkOperators, TensilePressureLimitNeedsTheClampOffAndAFraction) {
+  // Under the clamp (p >= 0) a limit below 1 would do nothing: an error naming the key and its line.
+  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: bulk_block}\nbulk:\n";
+  EXPECT_EQ(bulk_params_from_deck(Deck::from_text(head + "  clamp_negative_pressure: false\n  tensile_pressure_limit: 0.1\n",
+                                                  "b.yaml")).tensile_pressure_limit, 0.1);
+  EXPECT_EQ(bulk_params_from_deck(Deck::from_text(head + "  density: 1000\n", "b.yaml")).tensile_pressure_limit, 1.0);
+  const auto message = [&](const std::string& body) -> std::string {
+    try {
+      bulk_params_from_deck(Deck::from_text(head + body, "b.yaml"));
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const std::string clamped = message("  clamp_negative_pressure: true\n  tensile_pressure_limit: 0.1\n");
+  EXPECT_NE(clamped.find("b.yaml:6"), std::string::npos) << clamped;
+  EXPECT_NE(clamped.find("bulk.clamp_negative_pressure"), std::string::npos) << clamped;
+  const std::string range = message("  clamp_negative_pressure: false\n  tensile_pressure_limit: 1.5\n");
+  EXPECT_NE(range.find("bulk.tensile_pressure_limit"), std::string::npos) << range;
+  EXPECT_NE(range.find("[0, 1]"), std::string::npos) << range;
 }
 
 TEST(BulkOperators, PairForcesConserveMomentum) {

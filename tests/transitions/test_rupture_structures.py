@@ -1,7 +1,8 @@
 """tools/rupture_structures.py on synthetic clusters (spacing Δx_b = 1, linking 1.5 Δx_b): a
 straight thread, a curved thread (a half circle) and a 3-wide ribbon are filaments; a cube, a
 filled ball, a flat 6 × 6 sheet and a hollow shell are not (long: "sheet"; short: "droplet");
-a lone particle is a single. Prints each shape's length, slenderness and spread, so a change of
+a lone particle is a single. strands() finds the threads also inside networks (a Y, a '#' web) and
+none in blobs, sheets or shells. Prints each shape's length, slenderness and spread, so a change of
 the thresholds shows its margin.
 
     /usr/bin/python3 tests/transitions/test_rupture_structures.py
@@ -59,6 +60,31 @@ for name, (x, expected) in cases.items():
     s = found[0]
     print(f"{'ok  ' if ok else 'FAIL'} {name}: {len(found)} cluster(s), n {s['n']}, L {s['length']:.2f}, "
           f"n dx/L {s['slenderness']:.2f}, spread {s['spread']:.2f} -> {s['kind']} (expected {expected})")
+    failures += not ok
+# Strands: the thread-like parts, also inside a network. The Y's three arms count one by one
+# (its junction drops out); a '#' web of four 30-particle threads crossing 10 Δx_b apart gives
+# the 8 end pieces beyond the junctions (a junction takes ~3 Δx_b out of each thread it crosses,
+# so the 4 middle pieces keep ~4 particles, L ≈ 3 < 5 Δx_b, and do not count); blobs, sheets,
+# shells and a 4-wide ribbon (a band, not a thread: ratio 0.33–0.44 > 0.29) have none.
+web = np.vstack([np.column_stack([np.arange(30.0), np.full(30, y), np.zeros(30)]) for y in (10.0, 20.0)] +
+                [np.column_stack([np.full(30, x), np.arange(30.0), np.zeros(30)]) for x in (10.0, 20.0)])
+web = np.unique(np.round(web, 6), axis=0)
+strand_cases = {
+    "thread (20 particles)": (cases["thread (20 particles)"][0], 1),
+    "ribbon 3 x 20": (cases["ribbon 3 x 20"][0], 1),
+    "Y network of three threads": (cases["Y network of three threads"][0], 3),
+    "# web of four threads": (jitter(web), 8),
+    "ribbon 4 x 20": (jitter(grid(20, 4, 1)), 0),
+    "cube 5 x 5 x 5": (cases["cube 5 x 5 x 5"][0], 0),
+    "ball, radius 3": (cases["ball, radius 3"][0], 0),
+    "flat sheet 6 x 6": (cases["flat sheet 6 x 6"][0], 0),
+    "hollow shell, radius 3 (113 particles at spacing ~1)": (cases["hollow shell, radius 3 (113 particles at spacing ~1)"][0], 0),
+}
+for name, (x, expected) in strand_cases.items():
+    found = rs.strands(x, 1.5, 1.0)
+    ok = len(found) == expected
+    print(f"{'ok  ' if ok else 'FAIL'} strands of {name}: {len(found)} (expected {expected}); "
+          f"n {[c['n'] for c in found]}, L {[round(c['length'], 1) for c in found]}")
     failures += not ok
 # Several shapes at once, far apart: one cluster each, and the labels of classify() match.
 parts = [cases["thread (20 particles)"][0], cases["cube 5 x 5 x 5"][0] + [0, 50, 0], np.array([[0.0, -40, 0]])]
