@@ -16,6 +16,8 @@
 #   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 850 steps: 77 s at 1 rank, 42 s at 2 ranks on the idle 2-core machine)
 # Four times the particles (40,000; 1.2 s in 336 s on 2 ranks; twice the filaments and droplets):
 #   -set scene.film_particles=40000 -set scene.bulk.spacing=0.00635 -set bulk.density=0.1534
+# The paper's resolution (160,000; 1.0 s in 27 min on 2 ranks; 4× the filaments, 6× the droplets):
+#   -set scene.film_particles=160000 -set scene.bulk.spacing=0.003175 -set bulk.density=0.3068
 schema_version: 1
 run:
   end_time: 1.6             # s: the edge travels 0.3 m at the Taylor–Culick speed

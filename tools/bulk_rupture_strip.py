@@ -44,6 +44,8 @@ def main():
     ap.add_argument("--section", type=float, default=0.0, help="half-width of the side-view slab [m]; 0: none")
     ap.add_argument("--extent", type=float, default=0.6, help="half-width of each panel [m]")
     ap.add_argument("--structures", action="store_true", help="colour bulk particles by filament / droplet / single")
+    ap.add_argument("--dot-scale", type=float, default=1.0,
+                    help="multiplies the dot areas (finer runs or a smaller --extent: scale by (spacing ratio)² / (extent ratio)²)")
     args = ap.parse_args()
     import matplotlib
     matplotlib.use("Agg")
@@ -100,7 +102,7 @@ def main():
             kind = np.r_[np.zeros(len(xf)), np.ones(len(xb))]
             cb = kinds[t][0][sel_b] if args.structures else np.tile([0.55, 0.72, 0.95], (len(xb), 1))
             cols = np.vstack([cf, cb]) if len(pts) else np.zeros((0, 3))
-            sizes = np.r_[np.full(len(xf), 30.0 if row == 0 else 8.0), np.full(len(xb), 10.0)]
+            sizes = args.dot_scale * np.r_[np.full(len(xf), 30.0 if row == 0 else 8.0), np.full(len(xb), 10.0)]
             order = np.argsort(pts @ depth_dir) if len(pts) else []
             ax.scatter(pts[order] @ e1, pts[order] @ e2, s=sizes[order], c=cols[order], linewidths=0,
                        edgecolors="none")

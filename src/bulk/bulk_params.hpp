@@ -35,7 +35,7 @@ struct BulkParams {
   bool clamp_negative_pressure = true;
   // τ (dimensionless, a fraction of the stiffness ρ0c²): without the clamp, tension is limited
   // to p >= −τ ρ0c². 1 is no limit (the linear law's own floor is −ρ0c², Tait's −ρ0c²/k); a
-  // torn sheet one particle thick tears into threads near 0.1 (docs/validation/rupture.md).
+  // torn sheet one particle thick tears into threads at 0.1–0.2 (docs/validation/rupture.md).
   double tensile_pressure_limit = 1.0;
   double viscosity = 1e-3;               // μ [Pa·s]
   double surface_tension = 0.072;        // γ [N/m]
