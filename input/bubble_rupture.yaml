@@ -75,7 +75,7 @@ bulk:
   # drops; clamped, the eroded bulk stays one connected sheet (docs/validation/rupture.md).
   clamp_negative_pressure: false
   # The tension limited to 0.15 ρ0c² (a tfsph addition): the full tension (1) pulls the torn sheet
-  # into thick clumps (2–3 filaments per frame), 0.03 leaves patches, 0.1–0.2 tear it into
+  # into thick clumps (0–3 filaments per frame), 0.03 leaves patches, 0.1–0.2 tear it into
   # threads along the hole's edge (4–10 per frame over 0.2–1 s; docs/validation/rupture.md).
   tensile_pressure_limit: 0.15
   viscosity: 1.0e-3         # Pa·s

@@ -45,7 +45,7 @@ def main():
     ap.add_argument("--extent", type=float, default=0.6, help="half-width of each panel [m]")
     ap.add_argument("--structures", action="store_true", help="colour bulk particles by filament / droplet / single")
     ap.add_argument("--dot-scale", type=float, default=1.0,
-                    help="multiplies the dot areas (finer runs or a smaller --extent: scale by (spacing ratio)² / (extent ratio)²)")
+                    help="multiplies the dot areas of film and bulk (smaller for finer runs: 0.5 at 4x, 0.3 at 16x the deck's particles)")
     args = ap.parse_args()
     import matplotlib
     matplotlib.use("Agg")

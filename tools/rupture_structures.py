@@ -12,6 +12,8 @@ cluster of N particles:
   - spread: the 90th percentile of the members' distances from that path (the polyline), in Δx_b
     (a thread ~0, a 3-wide ribbon ≤ 2; a branch off the path, a closed ring or a patch across the
     path more).
+Strands (strands()): the threads also inside networks, found particle by particle (a local
+principal-axis test; see STRAND_MAX_RATIO), so a web's branches count one by one.
 A **filament** is a cluster with L ≥ 5 Δx_b, slenderness ≤ 4 and spread ≤ 2.5 Δx_b: long, at most a
 few particles thick, and following its path (straight or curved). A long cluster that fails
 either test is a **sheet** (a patch, a blob, a shell or a connected network); every other cluster
@@ -110,13 +112,13 @@ MAX_SLENDERNESS = 4.0  # N Δx_b / L ≤ 4
 MAX_SPREAD = 2.5       # 90th percentile distance from the path ≤ 2.5 Δx_b (a 3-wide ribbon 2, a 4-wide 3)
 
 
-def classify(x, link, spacing):
+def classify(x, link, spacing, clustering=None):
     """(labels, one dict per cluster in label order): n, length L (geodesic), slenderness
     n Δx_b / L, spread (90th-percentile distance from the path, in Δx_b), on_path (fraction
     within one linking length of the path), pca_ratio, kind."""
     if len(x) == 0:
         return np.zeros(0, dtype=int), []
-    labels, graph, _ = clusters(x, link)
+    labels, graph, _ = clustering if clustering is not None else clusters(x, link)
     out = []
     for lab in np.unique(labels):
         members = np.flatnonzero(labels == lab)
@@ -148,25 +150,26 @@ def classify(x, link, spacing):
 # STRAND_RADIUS Δx_b lie along a line (the second principal variance ≤ STRAND_MAX_RATIO × the
 # first). On lattices of spacing 1 at radius 3: a thread 0, a 2-wide ribbon 0.08, a 2 × 2 rope
 # 0.10, a 3-wide ribbon 0.21–0.25, a 3 × 2 rope 0.26–0.28, a 4-wide ribbon 0.33–0.44, a flat
-# sheet 0.33–1; 0.29 lies between the 3-wide and the 4-wide. A network's junctions fail (three
-# directions). The strands are the connected thread-like parts of L ≥ MIN_LENGTH Δx_b.
+# sheet 0.33–1; 0.29 lies between the 3-wide and the 4-wide. A 3 × 3 rope (0.28–0.30) straddles
+# it, and 3-wide shapes sit close to it: on jittered lattices (±0.05 Δx) a 3 × 2 rope keeps only a
+# few to a quarter of its particles as thread-like and may split, a 3-wide ribbon loses 25–30%. So
+# the strand count is a lower bound for threads 3 particles wide, and exact for thinner ones. A
+# network's junctions fail (three directions). The strands are the connected thread-like parts of
+# L ≥ MIN_LENGTH Δx_b.
 STRAND_RADIUS = 3.0
 STRAND_MAX_RATIO = 0.29
 
 
-def strands(x, link, spacing, labels=None):
+def strands(x, link, spacing, clustering=None):
     """The threads of x including those inside networks: one dict (n, length, slenderness) per
     strand. A network of threads (a web) is one cluster that classify() calls a sheet; here its
-    junction particles drop out and its branches count one by one."""
+    junction particles drop out and its branches count one by one. clustering: clusters(x, link)
+    when the caller has it already."""
     if len(x) == 0:
         return []
     from scipy.sparse.csgraph import connected_components
-    from scipy.spatial import cKDTree
 
-    if labels is None:
-        labels = clusters(x, link)[0]
-    graph = clusters(x, link)[1]
-    tree = cKDTree(x)
+    labels, graph, tree = clustering if clustering is not None else clusters(x, link)
     threadlike = np.zeros(len(x), dtype=bool)
     for i, near in enumerate(tree.query_ball_point(x, STRAND_RADIUS * spacing)):
         near = [j for j in near if labels[j] == labels[i]]
@@ -226,11 +229,12 @@ def main():
     rows = []
     print(f"# link {link*1e3:.1f} mm ({args.link} x bulk spacing {spacing*1e3:.1f} mm); filament: L >= {MIN_LENGTH*spacing*1e3:.0f} mm, "
           f"n dx_b / L <= {MAX_SLENDERNESS}, p90 distance from the path <= {MAX_SPREAD} dx_b")
-    print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film  strands  in_strands  strand_n_dx/L")
+    print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film  strands  in_strands  strand_width(n_dx/L)")
     for path in frames:
         t, xf, xb = load(path)
-        labels, s = classify(xb, link, spacing)
-        st = strands(xb, link, spacing, labels)
+        clustering = clusters(xb, link) if len(xb) else None
+        s = classify(xb, link, spacing, clustering)[1]
+        st = strands(xb, link, spacing, clustering)
         fil = [c for c in s if c["kind"] == "filament"]
         sheets = [c for c in s if c["kind"] == "sheet"]
         drop = [c for c in s if c["kind"] == "droplet"]

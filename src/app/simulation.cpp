@@ -135,10 +135,17 @@ void Simulation::restart_from(const std::string& argument) {
       if (!changed.empty()) changed += ", ";
       changed += key + " (" + previous.canonical_value(key) + " -> " + deck_.canonical_value(key) + ")";
     }
-    if (!command_line_.allow_physics_change)
+    // Every physics key has the same value (the stored deck is read with today's schema, so keys
+    // added since take their defaults): only the key set changed, and a new key's default leaves
+    // the results as they were.
+    if (changed.empty())
+      Log::info("note: '" + path + "' was written before physics keys were added to the deck schema; "
+                "they take their defaults, which keep the earlier results");
+    else if (!command_line_.allow_physics_change)
       throw Error("restart from '" + path + "' refused: the deck changes physics keys: " + changed +
                   "; pass -allow-physics-change to restart anyway (the run will then differ from an uninterrupted one)");
-    Log::info("warning: restarting with changed physics keys: " + changed);
+    else
+      Log::info("warning: restarting with changed physics keys: " + changed);
   }
   time_ = data.meta.time;
   dt_ = data.meta.dt;

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "config/deck.hpp"
-#include "config/deck_schema.hpp"
 #include "core/error.hpp"
 
 namespace tfsph {
@@ -16,12 +15,7 @@ BulkParams bulk_params_from_deck(const Deck& deck) {
   p.state_equation = deck.string("bulk.state_equation") == "tait" ? StateEquation::kTait : StateEquation::kLinear;
   p.tait_exponent = deck.real("bulk.tait_exponent");
   p.clamp_negative_pressure = deck.boolean("bulk.clamp_negative_pressure");
-  p.tensile_pressure_limit = deck.real("bulk.tensile_pressure_limit");
-  // A limit below 1 under the clamp would be silently ignored: the clamp already takes p >= 0.
-  if (p.clamp_negative_pressure && p.tensile_pressure_limit < 1.0)
-    fail(deck.origin("bulk.tensile_pressure_limit") + ": bulk.tensile_pressure_limit = " +
-         shortest_real(p.tensile_pressure_limit) +
-         " limits negative pressures, but bulk.clamp_negative_pressure is true (p >= 0): set it to false");
+  p.tensile_pressure_limit = deck.real("bulk.tensile_pressure_limit");  // < 1 needs the clamp off (a deck rule)
   p.viscosity = deck.real("bulk.viscosity");
   p.surface_tension = deck.real("bulk.surface_tension");
   p.surface_tension_calibration = deck.real("bulk.surface_tension_calibration");

@@ -195,7 +195,7 @@ std::vector<KeySpec> declare_schema() {
     choice ("bulk.state_equation",     {"linear", "tait"}, "linear", "linear: p = ρ₀c²(ρ/ρ₀ − 1), eq. (18) with α_p = ρ₀c²; tait: p = (ρ₀c²/k)((ρ/ρ₀)^k − 1)"),
     real   ("bulk.tait_exponent",      "1", "7", ">= 1", "k", "exponent of the Tait state equation (dimensionless)"),
     boolean("bulk.clamp_negative_pressure", "true", "clamp negative pressures to zero (free surfaces have a density deficit)"),
-    real   ("bulk.tensile_pressure_limit", "1", "1", "[0, 1]", "τ", "without the clamp, the tension is limited to p >= −τ ρ₀c² (dimensionless, a fraction of the stiffness ρ₀c²; not in the paper); 1: no limit beyond the state equation's own (−ρ₀c² linear, −ρ₀c²/k Tait); below 1 needs bulk.clamp_negative_pressure: false (an error otherwise); the bubble_rupture deck's torn sheet tears into threads at 0.1 (docs/validation/rupture.md)"),
+    real   ("bulk.tensile_pressure_limit", "1", "1", "[0, 1]", "τ", "without the clamp, p >= −τ ρ₀c² (dimensionless fraction of the stiffness ρ₀c²; a tfsph addition, docs/validation/rupture.md); 1: no limit; below 1 needs bulk.clamp_negative_pressure: false"),
     real   ("bulk.viscosity",          "Pa·s", "1e-3", ">= 0", "μ", "dynamic viscosity (Morris et al. 1997 form)"),
     real   ("bulk.surface_tension",    "N/m", "0.072", ">= 0", "γ", "surface tension (Akinci et al. 2013 cohesion + curvature)"),
     real   ("bulk.surface_tension_calibration", "1", "0.49", "> 0", "s", "Akinci's γ_A = s·γ/(4ρ₀²H²J), J = 21/28160 (Kirkwood–Buff); s is calibrated by the Laplace test, docs/validation/bulk.md (dimensionless)"),
@@ -574,6 +574,14 @@ const std::vector<DeckConstraint>& deck_constraints() {
      [](const Deck& d) -> std::string {
        if (d.string("scene.type") != "mesh_bubble" || !d.string("scene.mesh_file").empty()) return "";
        return d.origin("scene.type") + ": scene type mesh_bubble needs 'scene.mesh_file'";
+     }},
+    {"bulk.tensile_pressure_limit < 1 needs bulk.clamp_negative_pressure: false",
+     [](const Deck& d) -> std::string {
+       // Under the clamp (p >= 0) a tension limit would silently do nothing.
+       if (d.real("bulk.tensile_pressure_limit") >= 1.0 || !d.boolean("bulk.clamp_negative_pressure")) return "";
+       return where(d, "bulk.tensile_pressure_limit", "bulk.clamp_negative_pressure") +
+              ": 'bulk.tensile_pressure_limit' = " + shortest_real(d.real("bulk.tensile_pressure_limit")) +
+              " limits negative pressures, but 'bulk.clamp_negative_pressure' is true (p >= 0): set it to false";
      }},
     {"start < end in every entry of film.impulses",
      [](const Deck& d) -> std::string {

@@ -3,7 +3,8 @@
   a different rank count;
 - SIGUSR1 (to mpirun) or SIGTERM (to the ranks) writes a checkpoint and exits with code 3, and the
   run restarted from `latest` ends bitwise equal too;
-- a restart that changes a physics key is refused unless -allow-physics-change is given;
+- a restart that changes a physics key is refused unless -allow-physics-change is given (a checkpoint
+  from before a key was added, with every value equal, is accepted with a note);
 - a corrupted, truncated or foreign checkpoint is refused with a clear message.
 
     /usr/bin/python3 tests/app/test_restart.py SCENARIO WORKDIR [DECK]
@@ -165,6 +166,21 @@ elif scenario == "refusals":
     rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "output.precision=float64",
                                                "-set", "run.end_time=0.5", "-restart", ck, "-set", "run.max_steps=2"])
     t.check(rc == 0, "a changed output key and end time are accepted", err)
+    # A checkpoint from before a physics key was added: its stored hash differs from today's, but
+    # its deck, read with today's schema, has every physics value equal (the new key at its
+    # default). Simulated by overwriting the stored hash: accepted with a note, not refused.
+    import shutil  # noqa: E402
+    import h5py  # noqa: E402
+    older = os.path.join(work, "older_schema.h5")
+    shutil.copyfile(ck, older)
+    with h5py.File(older, "r+") as f:
+        f.attrs.modify("physics_hash", "0" * len(f.attrs["physics_hash"]))
+    rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-restart", older, "-set", "run.max_steps=2"])
+    t.check(rc == 0 and "written before physics keys were added" in out + err,
+            "a checkpoint from an older key set with equal values restarts, with a note", out + err)
+    rc, out, err, _ = run(2, [deck] + base + ["-set", f"run.output_dir={outdir}", "-set", "kinematic.swirl_period=3",
+                                               "-restart", older])
+    t.check(rc == 1 and "kinematic.swirl_period (2 -> 3)" in err, "... and still refused when a value changed", err)
     size = os.path.getsize(ck)
     truncated = os.path.join(work, "truncated.h5")
     with open(ck, "rb") as f, open(truncated, "wb") as g:

@@ -1,7 +1,9 @@
 // Unit tests of the bulk kernels and operators on small hand-made particle sets.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -174,6 +176,32 @@ TEST(BulkOperators, TensilePressureLimitIsAFloorAtMinusTauRho0C2) {
   compute_bulk_pressure(5, rho, p, limited);
   EXPECT_EQ(limited[0], -2500.0);
   EXPECT_EQ(limited[2], unlimited[2]);
+}
+
+TEST(BulkOperators, TensilePressureLimitOfOneChangesNoBit) {
+  // τ = 1 is the default of every deck: it must leave every pressure as the state equation gives
+  // it, to the bit, for densities from empty to twice ρ0 (the linear law's own floor is −ρ0c²,
+  // reached exactly at ρ = 0; Tait's is −ρ0c²/k).
+  const CounterRandom random(11);
+  std::vector<double> rho(2001);
+  for (size_t i = 0; i < rho.size(); ++i) rho[i] = 2.0 * 1000.0 * random.uniform(i, 0, RandomStream::kTest);
+  rho[0] = 0.0;
+  for (StateEquation law : {StateEquation::kLinear, StateEquation::kTait}) {
+    BulkParams p;
+    p.density = 1000;
+    p.sound_speed = 5;
+    p.clamp_negative_pressure = false;
+    p.state_equation = law;
+    std::vector<double> pressure(rho.size());
+    compute_bulk_pressure(rho.size(), rho.data(), p, pressure.data());
+    for (size_t i = 0; i < rho.size(); ++i) {
+      const double ratio = rho[i] / p.density;
+      const double expected = law == StateEquation::kLinear
+                                  ? p.density * 25.0 * (ratio - 1.0)
+                                  : p.density * 25.0 / p.tait_exponent * (std::pow(ratio, p.tait_exponent) - 1.0);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(pressure[i]), std::bit_cast<std::uint64_t>(expected)) << i << " ρ " << rho[i];
+    }
+  }
 }
 
 TEST(BulkOperators, TensilePressureLimitNeedsTheClampOffAndAFraction) {
