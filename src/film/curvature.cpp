@@ -219,22 +219,11 @@ TFSPH_BLOCK_BODY size_t quadric_blocks_body(const double* x, const double* norma
   for (int g = 0; g < 5; ++g) _mm256_storeu_pd(&sums.s[4 * g], acc[g]);
   return k;
 }
-TFSPH_AVX2 size_t quadric_blocks_avx2(const double* x, const double* normal, const double* area,
-                                      std::span<const std::uint32_t> list, const simd::Centre& c, const double e1[3],
-                                      const double e2[3], const FilmKernels& kernel, QuadricSums& sums) {
-  return quadric_blocks_body(x, normal, area, list, c, e1, e2, kernel, sums);
-}
-TFSPH_AVX512 size_t quadric_blocks_avx512(const double* x, const double* normal, const double* area,
-                                          std::span<const std::uint32_t> list, const simd::Centre& c, const double e1[3],
-                                          const double e2[3], const FilmKernels& kernel, QuadricSums& sums) {
-  return quadric_blocks_body(x, normal, area, list, c, e1, e2, kernel, sums);
-}
-size_t quadric_blocks(const double* x, const double* normal, const double* area, std::span<const std::uint32_t> list,
-                      const simd::Centre& c, const double e1[3], const double e2[3], const FilmKernels& kernel,
-                      QuadricSums& sums) {
-  return simd::have_avx512() ? quadric_blocks_avx512(x, normal, area, list, c, e1, e2, kernel, sums)
-                             : quadric_blocks_avx2(x, normal, area, list, c, e1, e2, kernel, sums);
-}
+TFSPH_BLOCK_LOOP(quadric_blocks,
+                 (const double* x, const double* normal, const double* area, std::span<const std::uint32_t> list,
+                  const simd::Centre& c, const double e1[3], const double e2[3], const FilmKernels& kernel,
+                  QuadricSums& sums),
+                 (x, normal, area, list, c, e1, e2, kernel, sums))
 
 // The Preliminaries sums of particle i over the same film neighbours: ∇_s·u (eqs. 15–17), the
 // κ_h Laplacian Σ A_j (h_j − h_i) L_ij, the time-step stiffness Σ A_j L_ij and the quadric fit.
@@ -309,20 +298,13 @@ TFSPH_BLOCK_BODY size_t preliminary_blocks_body(const double* x, const double* n
   sums.stiffness = lanes[2];
   return list.size();
 }
-TFSPH_AVX2 size_t preliminary_blocks_avx2(const double* x, const double* normal, const double* area,
-                                          const double* velocity, const double* h, std::span<const std::uint32_t> list,
-                                          const simd::Centre& c, const double e1[3], const double e2[3],
-                                          const FilmKernels& kernel, const double* ui, double hi,
-                                          PreliminarySums& sums) {
-  return preliminary_blocks_body(x, normal, area, velocity, h, list, c, e1, e2, kernel, ui, hi, sums);
-}
-TFSPH_AVX512 size_t preliminary_blocks_avx512(const double* x, const double* normal, const double* area,
-                                              const double* velocity, const double* h,
-                                              std::span<const std::uint32_t> list, const simd::Centre& c,
-                                              const double e1[3], const double e2[3], const FilmKernels& kernel,
-                                              const double* ui, double hi, PreliminarySums& sums) {
-  return preliminary_blocks_body(x, normal, area, velocity, h, list, c, e1, e2, kernel, ui, hi, sums);
-}
+// Both builds only: the caller picks one per pass.
+TFSPH_BLOCK_LOOP_BUILDS(preliminary_blocks,
+                        (const double* x, const double* normal, const double* area, const double* velocity,
+                         const double* h, std::span<const std::uint32_t> list, const simd::Centre& c,
+                         const double e1[3], const double e2[3], const FilmKernels& kernel, const double* ui,
+                         double hi, PreliminarySums& sums),
+                        (x, normal, area, velocity, h, list, c, e1, e2, kernel, ui, hi, sums))
 #endif
 
 }  // namespace

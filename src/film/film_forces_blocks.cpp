@@ -118,14 +118,10 @@ TFSPH_BLOCK_BODY size_t blocks_body(const FilmForceInput& in, size_t i, bool pre
   store3(acc_z, sums.vortex);
   return k;
 }
-TFSPH_AVX2 size_t blocks_avx2(const FilmForceInput& in, size_t i, bool pressure, bool marangoni, bool viscous,
-                              bool vortical, std::span<const std::uint32_t> list, TangentialForceSums& sums) {
-  return blocks_body(in, i, pressure, marangoni, viscous, vortical, list, sums);
-}
-TFSPH_AVX512 size_t blocks_avx512(const FilmForceInput& in, size_t i, bool pressure, bool marangoni, bool viscous,
-                                  bool vortical, std::span<const std::uint32_t> list, TangentialForceSums& sums) {
-  return blocks_body(in, i, pressure, marangoni, viscous, vortical, list, sums);
-}
+TFSPH_BLOCK_LOOP(blocks,
+                 (const FilmForceInput& in, size_t i, bool pressure, bool marangoni, bool viscous, bool vortical,
+                  std::span<const std::uint32_t> list, TangentialForceSums& sums),
+                 (in, i, pressure, marangoni, viscous, vortical, list, sums))
 
 }  // namespace
 
@@ -134,8 +130,7 @@ bool tangential_force_blocks_available() { return simd::have_avx2(); }
 size_t tangential_force_blocks(const FilmForceInput& in, size_t i, bool pressure, bool marangoni, bool viscous,
                                bool vortical, std::span<const std::uint32_t> list, TangentialForceSums& sums) {
   if (!simd::have_avx2()) return 0;
-  return simd::have_avx512() ? blocks_avx512(in, i, pressure, marangoni, viscous, vortical, list, sums)
-                             : blocks_avx2(in, i, pressure, marangoni, viscous, vortical, list, sums);
+  return blocks(in, i, pressure, marangoni, viscous, vortical, list, sums);
 }
 
 #else

@@ -87,28 +87,11 @@ TFSPH_BLOCK_BODY size_t divergence_laplacian_blocks_body(const double* x, const 
   }
   return k;
 }
-TFSPH_AVX2 size_t divergence_laplacian_blocks_avx2(const double* x, const double* normal, const double* area,
-                                                   const double* velocity, const double* f,
-                                                   std::span<const std::uint32_t> list, const simd::Centre& c,
-                                                   const FilmKernels& kernel, const double* ui, double fi,
-                                                   double& divergence, double& laplacian) {
-  return divergence_laplacian_blocks_body(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian);
-}
-TFSPH_AVX512 size_t divergence_laplacian_blocks_avx512(const double* x, const double* normal, const double* area,
-                                                       const double* velocity, const double* f,
-                                                       std::span<const std::uint32_t> list, const simd::Centre& c,
-                                                       const FilmKernels& kernel, const double* ui, double fi,
-                                                       double& divergence, double& laplacian) {
-  return divergence_laplacian_blocks_body(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian);
-}
-size_t divergence_laplacian_blocks(const double* x, const double* normal, const double* area, const double* velocity,
-                                   const double* f, std::span<const std::uint32_t> list, const simd::Centre& c,
-                                   const FilmKernels& kernel, const double* ui, double fi, double& divergence,
-                                   double& laplacian) {
-  return simd::have_avx512()
-             ? divergence_laplacian_blocks_avx512(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian)
-             : divergence_laplacian_blocks_avx2(x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian);
-}
+TFSPH_BLOCK_LOOP(divergence_laplacian_blocks,
+                 (const double* x, const double* normal, const double* area, const double* velocity, const double* f,
+                  std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
+                  const double* ui, double fi, double& divergence, double& laplacian),
+                 (x, normal, area, velocity, f, list, c, kernel, ui, fi, divergence, laplacian))
 
 #endif
 

@@ -20,6 +20,15 @@
 // only has 32 registers to keep them in (have_avx512() picks it at run time).
 #define TFSPH_AVX512 __attribute__((target("avx2,avx512f,avx512vl")))
 #define TFSPH_BLOCK_BODY __attribute__((target("avx2"), always_inline)) inline
+// The two builds of a block loop NAME##_body(ARGS) with parameters (PARAMS), both in parentheses:
+// NAME##_avx2 and NAME##_avx512 ...
+#define TFSPH_BLOCK_LOOP_BUILDS(name, params, args)                    \
+  TFSPH_AVX2 size_t name##_avx2 params { return name##_body args; }    \
+  TFSPH_AVX512 size_t name##_avx512 params { return name##_body args; }
+// ... and NAME itself, which picks one at run time (have_avx512()).
+#define TFSPH_BLOCK_LOOP(name, params, args)    \
+  TFSPH_BLOCK_LOOP_BUILDS(name, params, args)   \
+  size_t name params { return simd::have_avx512() ? name##_avx512 args : name##_avx2 args; }
 #else
 #define TFSPH_FILM_SIMD 0
 #endif

@@ -26,21 +26,10 @@ TFSPH_BLOCK_BODY size_t height_blocks_body(const double* x, const double* normal
   }
   return k;
 }
-TFSPH_AVX2 size_t height_blocks_avx2(const double* x, const double* normal, const double* half_volume,
-                                     std::span<const std::uint32_t> list, const simd::Centre& c,
-                                     const FilmKernels& kernel, double& sum) {
-  return height_blocks_body(x, normal, half_volume, list, c, kernel, sum);
-}
-TFSPH_AVX512 size_t height_blocks_avx512(const double* x, const double* normal, const double* half_volume,
-                                         std::span<const std::uint32_t> list, const simd::Centre& c,
-                                         const FilmKernels& kernel, double& sum) {
-  return height_blocks_body(x, normal, half_volume, list, c, kernel, sum);
-}
-size_t height_blocks(const double* x, const double* normal, const double* half_volume,
-                     std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel, double& sum) {
-  return simd::have_avx512() ? height_blocks_avx512(x, normal, half_volume, list, c, kernel, sum)
-                             : height_blocks_avx2(x, normal, half_volume, list, c, kernel, sum);
-}
+TFSPH_BLOCK_LOOP(height_blocks,
+                 (const double* x, const double* normal, const double* half_volume,
+                  std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel, double& sum),
+                 (x, normal, half_volume, list, c, kernel, sum))
 #endif
 
 }  // namespace

@@ -42,19 +42,10 @@ TFSPH_BLOCK_BODY size_t plane_blocks_body(const double* x, const double* normal,
   for (int g = 0; g < 3; ++g) _mm256_storeu_pd(&sums[4 * g], acc[g]);
   return k;
 }
-TFSPH_AVX2 size_t plane_blocks_avx2(const double* x, const double* normal, std::span<const std::uint32_t> list,
-                                    const simd::Centre& c, double support, double sums[12], size_t& count) {
-  return plane_blocks_body(x, normal, list, c, support, sums, count);
-}
-TFSPH_AVX512 size_t plane_blocks_avx512(const double* x, const double* normal, std::span<const std::uint32_t> list,
-                                        const simd::Centre& c, double support, double sums[12], size_t& count) {
-  return plane_blocks_body(x, normal, list, c, support, sums, count);
-}
-size_t plane_blocks(const double* x, const double* normal, std::span<const std::uint32_t> list, const simd::Centre& c,
-                    double support, double sums[12], size_t& count) {
-  return simd::have_avx512() ? plane_blocks_avx512(x, normal, list, c, support, sums, count)
-                             : plane_blocks_avx2(x, normal, list, c, support, sums, count);
-}
+TFSPH_BLOCK_LOOP(plane_blocks,
+                 (const double* x, const double* normal, std::span<const std::uint32_t> list, const simd::Centre& c,
+                  double support, double sums[12], size_t& count),
+                 (x, normal, list, c, support, sums, count))
 #endif
 
 }  // namespace

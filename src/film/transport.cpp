@@ -70,23 +70,11 @@ TFSPH_BLOCK_BODY size_t diffusion_blocks_body(size_t i, const double* x, const d
     default: return diffusion_blocks_n<0>(i, x, normal, area, list, c, kernel, fields, flux);
   }
 }
-TFSPH_AVX2 size_t diffusion_blocks_avx2(size_t i, const double* x, const double* normal, const double* area,
-                                        std::span<const std::uint32_t> list, const simd::Centre& c,
-                                        const FilmKernels& kernel, std::span<const DiffusedField> fields, double* flux) {
-  return diffusion_blocks_body(i, x, normal, area, list, c, kernel, fields, flux);
-}
-TFSPH_AVX512 size_t diffusion_blocks_avx512(size_t i, const double* x, const double* normal, const double* area,
-                                            std::span<const std::uint32_t> list, const simd::Centre& c,
-                                            const FilmKernels& kernel, std::span<const DiffusedField> fields,
-                                            double* flux) {
-  return diffusion_blocks_body(i, x, normal, area, list, c, kernel, fields, flux);
-}
-size_t diffusion_blocks(size_t i, const double* x, const double* normal, const double* area,
-                        std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
-                        std::span<const DiffusedField> fields, double* flux) {
-  return simd::have_avx512() ? diffusion_blocks_avx512(i, x, normal, area, list, c, kernel, fields, flux)
-                             : diffusion_blocks_avx2(i, x, normal, area, list, c, kernel, fields, flux);
-}
+TFSPH_BLOCK_LOOP(diffusion_blocks,
+                 (size_t i, const double* x, const double* normal, const double* area,
+                  std::span<const std::uint32_t> list, const simd::Centre& c, const FilmKernels& kernel,
+                  std::span<const DiffusedField> fields, double* flux),
+                 (i, x, normal, area, list, c, kernel, fields, flux))
 #endif
 
 }  // namespace
