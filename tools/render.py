@@ -30,6 +30,7 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.image  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 import h5py  # noqa: E402
@@ -323,6 +324,48 @@ def to_8bit(image):
     return np.floor(255.0 * np.clip(image, 0.0, 1.0) + 0.5).astype(np.uint8)
 
 
+CAPTION_POINTS = 9  # caption font size when it fits; smaller only when it must
+
+
+def draw_captions(fig, renderer, captions, xs, y, max_width, max_height, colour):
+    """Draw captions[i] (a list of parts: name, time, field range) at (xs[i], y) (figure fractions,
+    as fig.text: left edge, vertical centre), each within max_width x max_height pixels: on one
+    line at CAPTION_POINTS if all fit, else on one line or two (the first half of the parts above
+    the rest), whichever allows the larger font; one layout and size for all panels of a strip.
+    Drawn at a fixed size, a long caption ran into the next panel or off the image."""
+    def layout(parts, two_lines):
+        if not two_lines or len(parts) < 2:
+            return "   ".join(parts)
+        k = (len(parts) + 1) // 2
+        return "   ".join(parts[:k]) + "\n" + "   ".join(parts[k:])
+
+    def draw(two_lines, points):
+        return [fig.text(x, y, layout(parts, two_lines), color=colour, fontsize=points, va="center")
+                for parts, x in zip(captions, xs)]
+
+    def scale_to_fit(texts):  # <= 1: the factor on the font size that makes every caption fit
+        extents = [t.get_window_extent(renderer) for t in texts]
+        return min(min(max_width / e.width, max_height / e.height) for e in extents)
+
+    # Measure both layouts at full size; the extent scales about linearly with the font size.
+    points = {}
+    for two_lines in (False, True):
+        texts = draw(two_lines, CAPTION_POINTS)
+        points[two_lines] = CAPTION_POINTS * min(1.0, scale_to_fit(texts))
+        for t in texts:
+            t.remove()
+    two_lines = points[True] > points[False]
+    size = points[two_lines]
+    texts = draw(two_lines, size)
+    for _ in range(20):  # hinting can leave one a pixel over: shrink a little until all fit
+        if scale_to_fit(texts) >= 1.0:
+            break
+        size *= 0.97
+        for t in texts:
+            t.set_fontsize(size)
+    return texts
+
+
 # ----------------------------------------------------------------------------------------------
 # Command line
 
@@ -428,14 +471,20 @@ def render(argv=None):
     fig = Figure(figsize=(image.shape[1] / dpi, (image.shape[0] + band) / dpi), dpi=dpi,
                  facecolor=tuple(args.background))
     fig.figimage(image, xo=0, yo=0, origin="upper")
-    for i, (path, frame) in enumerate(zip(paths, frames)):
-        caption = os.path.basename(path)
+    renderer = FigureCanvasAgg(fig).get_renderer()  # to measure the captions before saving
+    colour = "white" if np.mean(args.background) < 0.5 else "black"
+    captions = []
+    for path, frame in zip(paths, frames):
+        parts = [os.path.basename(path)]
         if frame["time"] is not None:
-            caption += f"   t = {frame['time']:.6g} s"
+            parts.append(f"t = {frame['time']:.6g} s")
         if args.field is not None:
-            caption += f"   {args.field} [{field_norm.vmin:.4g}, {field_norm.vmax:.4g}] {args.cmap}"
-        fig.text((i + 0.02) * width / image.shape[1], 1 - 0.5 * band / (image.shape[0] + band), caption,
-                 color="white" if np.mean(args.background) < 0.5 else "black", fontsize=9, va="center")
+            parts.append(f"{args.field} [{field_norm.vmin:.4g}, {field_norm.vmax:.4g}] {args.cmap}")
+        captions.append(parts)
+    # The band keeps its height (all frames of a run stay one size); the captions are fitted to
+    # their panels, 2% margins either side, 1 px above and below.
+    draw_captions(fig, renderer, captions, [(i + 0.02) * width / image.shape[1] for i in range(len(paths))],
+                  1 - 0.5 * band / (image.shape[0] + band), 0.96 * width, band - 2, colour)
     fig.savefig(args.output, dpi=dpi, facecolor=fig.get_facecolor())
     return image
 

@@ -219,6 +219,26 @@ class RenderTest(unittest.TestCase):
         self.assertNotIn("Traceback", bad.stderr)
         self.assertEqual(render.main([frame, "-o", out, "--field", "pressure"]), 2)
 
+    def test_captions_stay_within_their_panels(self):
+        # Three narrow panels with the longest caption (name, time, field range, colormap: about
+        # 330 px at the full 9 pt): each caption is fitted to its own panel, so the band is
+        # background at every panel border and at the image edges, and each panel has its caption.
+        paths = [self.path(f"frame_{i:06d}.h5") for i in range(3)]
+        for i, p in enumerate(paths):
+            write_frame(p, film=scene(), time=0.04 * i)
+        out = self.path("captions.png")
+        argv = ["--strip"] + paths + ["-o", out, "--background", "0,0,0", "--field", "thickness_nm",
+                                      "--range", "0,1000"] + [a for a in CAMERA if a != "--no-annotate"]
+        self.assertEqual(render.main(argv), 0)
+        image = self.read_png(out)
+        band = image.shape[0] - H
+        self.assertEqual((band, image.shape[1]), (22, 3 * W))  # band height and width as without fitting
+        inked = np.any(image[:band] != 0, axis=(0, 2))  # columns of the band with any caption pixel
+        for border in (0, W, 2 * W, 3 * W):
+            self.assertFalse(np.any(inked[max(border - 2, 0):border + 2]), f"caption pixels at column {border}")
+        for i in range(3):
+            self.assertTrue(np.any(inked[i * W:(i + 1) * W]), f"no caption in panel {i}")
+
     def test_repeatable_to_the_bit(self):
         frame = self.path("frame.h5")
         rng = np.random.default_rng(1)
