@@ -1,0 +1,185 @@
+// A torn film's sheet under the bulk's tension limit (bulk.tensile_pressure_limit τ,
+// docs/validation/rupture.md "The tension limit"): film particles that leave the film become bulk
+// side by side, a sheet one particle thick. The bubble-rupture deck's bulk on a flat square sheet
+// of the deck's film spacing: its density sum is 0.32 ρ0 (self term and 8 neighbours of the cubic
+// spline), so the linear state equation gives p = −0.68 ρ0c², below the floor −τρ0c² at τ = 0.15.
+//   clamped (p >= 0)  only cohesion acts: the sheet holds;
+//   τ = 1             the full tension tears it within 0.02 s into short chains and drops;
+//   τ = 0.15 (deck)   the limited tension tears it 3.5–4.8× later, into a few large pieces.
+// Pieces are friends-of-friends clusters at 1.5 bulk spacings, the linking length of
+// tools/rupture_structures.py. The torn state is bitwise the same at 1, 2 and 3 ranks.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+#include <vector>
+
+#include "bulk/bulk_solver.hpp"
+#include "core/random.hpp"
+#include "engine/engine.hpp"
+#include "particles/particle_ids.hpp"
+
+namespace tfsph {
+namespace {
+
+// input/bubble_rupture.yaml: bulk spacing Δx_b and the bulk.* keys it sets.
+constexpr double kBulkSpacing = 0.0127;                      // m
+constexpr double kFilmSpacing = 0.01772;                     // m, √(4π R²/N) at R = 0.5 m, N = 10,000
+constexpr int kPerEdge = 24;                                 // 576 particles, 0.41 m across
+constexpr double kLinking = 1.5 * kBulkSpacing;              // tools/rupture_structures.py
+
+BulkParams sheet_params(bool clamp, double tau) {
+  BulkParams p;
+  p.density = 0.0767;  // ρ0 = m/Δx_b³ for the film particle's mass 1.57e-7 kg
+  p.sound_speed = 1.0;
+  p.viscosity = 1e-3;
+  p.surface_tension = 1e-5;
+  p.kernel_radius = 2.3;
+  p.clamp_negative_pressure = clamp;
+  p.tensile_pressure_limit = tau;
+  p.cfl = 0.1;
+  return p;
+}
+
+struct SheetRun {
+  SheetRun(MPI_Comm comm, const BulkParams& params) : solver(params), engine(comm, EngineSettings{}) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    FieldRegistry registry;
+    fields = solver.declare_fields(registry);
+    engine.add_species(Species::kBulk, registry, params.kernel_radius * kBulkSpacing);
+    ParticleSet& ps = engine.particles(Species::kBulk);
+    // A film's particles are not on a lattice: ±3% jitter in the plane (keyed by the index); at most
+    // 1.06 × 1.772 cm between lattice neighbours, inside the 1.905 cm linking length.
+    const CounterRandom random(2021);
+    for (int k = rank; k < kPerEdge * kPerEdge; k += size) {
+      const size_t i = ps.add_owned(kFirstBulkId + static_cast<std::uint64_t>(k));
+      const double jitter_x = 0.06 * (random.uniform(static_cast<std::uint64_t>(k), 0, RandomStream::kTest, 0) - 0.5);
+      const double jitter_y = 0.06 * (random.uniform(static_cast<std::uint64_t>(k), 0, RandomStream::kTest, 1) - 0.5);
+      double* x = &ps.data(fields.position)[3 * i];
+      x[0] = (k % kPerEdge - 0.5 * (kPerEdge - 1) + jitter_x) * kFilmSpacing;
+      x[1] = (k / kPerEdge - 0.5 * (kPerEdge - 1) + jitter_y) * kFilmSpacing;
+      x[2] = 0.0;
+    }
+    engine.distribute();
+    solver.setup(engine, BulkSetupOptions{kBulkSpacing});
+  }
+  void run_to(double end_time) {
+    while (time < end_time) {
+      engine.set_step(step);
+      const double dt = std::min(solver.stable_dt(engine), end_time - time);
+      solver.advance(engine, dt, time, step);
+      time += dt;
+      ++step;
+    }
+  }
+  // Positions of every particle on every rank, ordered by id.
+  std::vector<double> positions() {
+    const ParticleSet& ps = engine.particles(Species::kBulk);
+    std::vector<double> local(4 * ps.n_owned());
+    for (size_t i = 0; i < ps.n_owned(); ++i) {
+      local[4 * i] = static_cast<double>(ps.ids()[i] - kFirstBulkId);
+      for (int c = 0; c < 3; ++c) local[4 * i + 1 + c] = ps.data(fields.position)[3 * i + c];
+    }
+    int size = 1;
+    MPI_Comm_size(engine.comm(), &size);
+    int mine = static_cast<int>(local.size());
+    std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
+    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, engine.comm());
+    for (int r = 1; r < size; ++r)
+      offsets[static_cast<size_t>(r)] = offsets[static_cast<size_t>(r - 1)] + counts[static_cast<size_t>(r - 1)];
+    std::vector<double> all(static_cast<size_t>(offsets.back() + counts.back()));
+    MPI_Allgatherv(local.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, engine.comm());
+    std::vector<double> out(all.size() / 4 * 3);
+    for (size_t k = 0; k < all.size(); k += 4)
+      for (int c = 0; c < 3; ++c) out[3 * static_cast<size_t>(all[k]) + c] = all[k + 1 + c];
+    return out;
+  }
+
+  BulkSolver solver;
+  Engine engine;
+  BulkFields fields;
+  double time = 0;
+  std::uint64_t step = 0;
+};
+
+// Sizes of the friends-of-friends clusters at the linking length, largest first.
+std::vector<size_t> piece_sizes(const std::vector<double>& x) {
+  const size_t n = x.size() / 3;
+  std::vector<size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), size_t{0});
+  auto root = [&](size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (std::hypot(x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]) < kLinking)
+        parent[root(i)] = root(j);
+  std::vector<size_t> size(n, 0);
+  for (size_t i = 0; i < n; ++i) ++size[root(i)];
+  std::vector<size_t> pieces;
+  for (size_t s : size)
+    if (s > 0) pieces.push_back(s);
+  std::sort(pieces.rbegin(), pieces.rend());
+  return pieces;
+}
+
+// Run until the sheet is in more than one piece or `limit` is reached; the time it tore at, or
+// `limit` if it held.
+double tear_time(SheetRun& run, double limit) {
+  while (run.time < limit) {
+    run.run_to(std::min(limit, run.time + run.solver.stable_dt(run.engine)));
+    if (piece_sizes(run.positions()).size() > 1) return run.time;
+  }
+  return limit;
+}
+
+// Tear times measured with this sheet (7 jitter seeds, 1 rank; the sheet held to 0.4 s at τ <= 0.05):
+//   τ = 1: 0.013–0.019 s,  0.5: 0.017–0.023,  0.3: 0.028–0.039,  0.15: 0.064–0.071,  0.1: 0.105–0.21.
+// The bounds below sit a factor 1.6–2 outside those ranges, so a tension floor that is not applied
+// (τ = 0.15 tearing like τ = 1) or applied as the clamp (never tearing) fails.
+TEST(BulkSheetTearing, TheTensionLimitDelaysTheTear) {
+  SheetRun clamped(MPI_COMM_WORLD, sheet_params(true, 1.0)), full(MPI_COMM_WORLD, sheet_params(false, 1.0)),
+      limited(MPI_COMM_WORLD, sheet_params(false, 0.15));
+  ASSERT_EQ(piece_sizes(clamped.positions()).size(), 1u) << "the sheet must start as one piece at the linking length";
+  // Clamped, only cohesion acts: the sheet holds (0.2 s, 100 steps, ten times the full tension's tear time).
+  EXPECT_EQ(tear_time(clamped, 0.2), 0.2);
+  const double t_full = tear_time(full, 0.1), t_limited = tear_time(limited, 0.2);
+  EXPECT_LT(t_full, 0.03);
+  EXPECT_GT(t_limited, 0.03);
+  EXPECT_LT(t_limited, 0.12);
+  EXPECT_GT(t_limited, 2.0 * t_full);  // measured 3.5–4.8×
+  // Once torn, the full tension shatters the sheet into short chains and drops (23–34 pieces at
+  // 0.05 s, the largest 11–28% of the sheet, 7 seeds); τ = 0.15 has torn the sheet into a few
+  // large pieces by 0.12 s (3–11 pieces at 0.1 s, largest 32–98%).
+  full.run_to(0.05);
+  const std::vector<size_t> shattered = piece_sizes(full.positions());
+  EXPECT_GE(shattered.size(), 15u);
+  EXPECT_LT(shattered.front(), 0.4 * kPerEdge * kPerEdge);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("sheet tear time: tau 1 %.4f s, tau 0.15 %.4f s; tau 1 at 0.05 s: %zu pieces, largest %zu of %d\n", t_full,
+                t_limited, shattered.size(), shattered.front(), kPerEdge * kPerEdge);
+}
+
+// The tension floor's branch taken by most particles, and the tear, the same at any rank count.
+TEST(BulkSheetTearing, TornSheetIsBitwiseIndependentOfTheRankCount) {
+  SheetRun serial(MPI_COMM_SELF, sheet_params(false, 0.15)), parallel(MPI_COMM_WORLD, sheet_params(false, 0.15));
+  serial.run_to(0.1);  // torn by then (above)
+  parallel.run_to(0.1);
+  EXPECT_EQ(serial.step, parallel.step);
+  const std::vector<double> a = serial.positions(), b = parallel.positions();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * a.size()), 0);
+  EXPECT_GT(piece_sizes(a).size(), 1u);
+}
+
+}  // namespace
+}  // namespace tfsph
