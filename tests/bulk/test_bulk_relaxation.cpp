@@ -13,6 +13,7 @@
 
 #include "bulk/bulk_block.hpp"
 #include "bulk/bulk_solver.hpp"
+#include "bulk_run.hpp"
 #include "bulk_shape.hpp"
 #include "engine/engine.hpp"
 
@@ -37,77 +38,20 @@ constexpr double kEdge = 0.01;  // m
 constexpr double kSpacing = kEdge / kPerEdge;
 constexpr double kJitter = 0.1;  // scene.jitter of the deck
 
-struct CubeRun {
+BulkBlock cube_block(int per_edge) {
+  BulkBlock block;
+  block.spacing = kSpacing;
+  block.per_edge = per_edge;
+  block.jitter = kJitter;
+  return block;
+}
+
+struct CubeRun : testing::BulkRun {
   explicit CubeRun(MPI_Comm comm, const BulkParams& params = relaxation_params(), int per_edge = kPerEdge,
                    std::vector<ImplicitSolid> solids = {})
-      : solver(params), engine(comm, EngineSettings{0.15, 1.2, 50}) {
-    solver.set_solids(std::move(solids));
-    int rank = 0, size = 1;
-    MPI_Comm_rank(comm, &rank);
-    MPI_Comm_size(comm, &size);
-    FieldRegistry registry;
-    fields = solver.declare_fields(registry);
-    engine.add_species(Species::kBulk, registry, solver.params().kernel_radius * kSpacing);
-    ParticleSet& ps = engine.particles(Species::kBulk);
-    BulkBlock block;
-    block.spacing = kSpacing;
-    block.per_edge = per_edge;
-    block.jitter = kJitter;
-    for (std::uint64_t k = static_cast<std::uint64_t>(rank); k < block.size(); k += static_cast<std::uint64_t>(size)) {
-      const size_t i = ps.add_owned(kFirstBulkId + k);
-      const std::array<double, 3> x = block.position(k);
-      for (int c = 0; c < 3; ++c) ps.data(fields.position)[3 * i + c] = x[c];
-    }
-    engine.distribute();
-    solver.setup(engine, BulkSetupOptions{kSpacing});
-  }
-  void run_to(double end_time) {
-    while (time < end_time) {
-      engine.set_step(step);
-      const double dt = std::min(solver.stable_dt(engine), end_time - time);
-      solver.advance(engine, dt, time, step);
-      time += dt;
-      ++step;
-    }
-  }
-  void run_steps(int steps) {
-    for (int s = 0; s < steps; ++s) {
-      engine.set_step(step);
-      const double dt = solver.stable_dt(engine);
-      solver.advance(engine, dt, time, step);
-      time += dt;
-      ++step;
-    }
-  }
-  // Every particle's field values on every rank, ordered by id.
-  std::vector<double> gather(FieldId f, int components) {
-    const ParticleSet& ps = engine.particles(Species::kBulk);
-    std::vector<double> local(ps.n_owned() * (components + 1));
-    for (size_t i = 0; i < ps.n_owned(); ++i) {
-      local[(components + 1) * i] = static_cast<double>(ps.ids()[i] - kFirstBulkId);
-      for (int c = 0; c < components; ++c) local[(components + 1) * i + 1 + c] = ps.data(f)[components * i + c];
-    }
-    int size = 1;
-    MPI_Comm_size(engine.comm(), &size);
-    int mine = static_cast<int>(local.size());
-    std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
-    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, engine.comm());
-    for (int r = 1; r < size; ++r) offsets[static_cast<size_t>(r)] = offsets[static_cast<size_t>(r - 1)] + counts[static_cast<size_t>(r - 1)];
-    std::vector<double> all(static_cast<size_t>(offsets.back() + counts.back()));
-    MPI_Allgatherv(local.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, engine.comm());
-    std::vector<double> out(all.size() / (components + 1) * components);
-    for (size_t k = 0; k < all.size(); k += components + 1) {
-      const auto id = static_cast<size_t>(all[k]);
-      for (int c = 0; c < components; ++c) out[components * id + c] = all[k + 1 + c];
-    }
-    return out;
-  }
-
-  BulkSolver solver;
-  Engine engine;
-  BulkFields fields;
-  double time = 0;
-  std::uint64_t step = 0;
+      : BulkRun(comm, params, kSpacing, cube_block(per_edge).size(),
+                [block = cube_block(per_edge)](std::uint64_t k) { return block.position(k); }, std::move(solids),
+                EngineSettings{0.15, 1.2, 50}) {}
 };
 
 TEST(BulkRelaxation, StateIsBitwiseIndependentOfTheRankCount) {

@@ -18,10 +18,8 @@
 #include <numeric>
 #include <vector>
 
-#include "bulk/bulk_solver.hpp"
+#include "bulk_run.hpp"
 #include "core/random.hpp"
-#include "engine/engine.hpp"
-#include "particles/particle_ids.hpp"
 
 namespace tfsph {
 namespace {
@@ -29,7 +27,7 @@ namespace {
 // input/bubble_rupture.yaml: bulk spacing Δx_b and the bulk.* keys it sets.
 constexpr double kBulkSpacing = 0.0127;                      // m
 constexpr double kFilmSpacing = 0.01772;                     // m, √(4π R²/N) at R = 0.5 m, N = 10,000
-constexpr int kPerEdge = 24;                                 // 576 particles, 0.41 m across
+constexpr std::uint64_t kPerEdge = 24;                                // 576 particles, 0.41 m across
 constexpr double kLinking = 1.5 * kBulkSpacing;              // tools/rupture_structures.py
 
 BulkParams sheet_params(bool clamp, double tau) {
@@ -45,67 +43,20 @@ BulkParams sheet_params(bool clamp, double tau) {
   return p;
 }
 
-struct SheetRun {
-  SheetRun(MPI_Comm comm, const BulkParams& params) : solver(params), engine(comm, EngineSettings{}) {
-    int rank = 0, size = 1;
-    MPI_Comm_rank(comm, &rank);
-    MPI_Comm_size(comm, &size);
-    FieldRegistry registry;
-    fields = solver.declare_fields(registry);
-    engine.add_species(Species::kBulk, registry, params.kernel_radius * kBulkSpacing);
-    ParticleSet& ps = engine.particles(Species::kBulk);
-    // A film's particles are not on a lattice: ±3% jitter in the plane (keyed by the index); at most
-    // 1.06 × 1.772 cm between lattice neighbours, inside the 1.905 cm linking length.
-    const CounterRandom random(2021);
-    for (int k = rank; k < kPerEdge * kPerEdge; k += size) {
-      const size_t i = ps.add_owned(kFirstBulkId + static_cast<std::uint64_t>(k));
-      const double jitter_x = 0.06 * (random.uniform(static_cast<std::uint64_t>(k), 0, RandomStream::kTest, 0) - 0.5);
-      const double jitter_y = 0.06 * (random.uniform(static_cast<std::uint64_t>(k), 0, RandomStream::kTest, 1) - 0.5);
-      double* x = &ps.data(fields.position)[3 * i];
-      x[0] = (k % kPerEdge - 0.5 * (kPerEdge - 1) + jitter_x) * kFilmSpacing;
-      x[1] = (k / kPerEdge - 0.5 * (kPerEdge - 1) + jitter_y) * kFilmSpacing;
-      x[2] = 0.0;
-    }
-    engine.distribute();
-    solver.setup(engine, BulkSetupOptions{kBulkSpacing});
-  }
-  void run_to(double end_time) {
-    while (time < end_time) {
-      engine.set_step(step);
-      const double dt = std::min(solver.stable_dt(engine), end_time - time);
-      solver.advance(engine, dt, time, step);
-      time += dt;
-      ++step;
-    }
-  }
-  // Positions of every particle on every rank, ordered by id.
-  std::vector<double> positions() {
-    const ParticleSet& ps = engine.particles(Species::kBulk);
-    std::vector<double> local(4 * ps.n_owned());
-    for (size_t i = 0; i < ps.n_owned(); ++i) {
-      local[4 * i] = static_cast<double>(ps.ids()[i] - kFirstBulkId);
-      for (int c = 0; c < 3; ++c) local[4 * i + 1 + c] = ps.data(fields.position)[3 * i + c];
-    }
-    int size = 1;
-    MPI_Comm_size(engine.comm(), &size);
-    int mine = static_cast<int>(local.size());
-    std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
-    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, engine.comm());
-    for (int r = 1; r < size; ++r)
-      offsets[static_cast<size_t>(r)] = offsets[static_cast<size_t>(r - 1)] + counts[static_cast<size_t>(r - 1)];
-    std::vector<double> all(static_cast<size_t>(offsets.back() + counts.back()));
-    MPI_Allgatherv(local.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, engine.comm());
-    std::vector<double> out(all.size() / 4 * 3);
-    for (size_t k = 0; k < all.size(); k += 4)
-      for (int c = 0; c < 3; ++c) out[3 * static_cast<size_t>(all[k]) + c] = all[k + 1 + c];
-    return out;
-  }
+// A film's particles are not on a lattice: ±3% jitter in the plane (keyed by the index); at most
+// 1.06 × 1.772 cm between lattice neighbours, inside the 1.905 cm linking length.
+std::array<double, 3> sheet_position(std::uint64_t k) {
+  static const CounterRandom random(2021);
+  const double jitter_x = 0.06 * (random.uniform(k, 0, RandomStream::kTest, 0) - 0.5);
+  const double jitter_y = 0.06 * (random.uniform(k, 0, RandomStream::kTest, 1) - 0.5);
+  const auto column = static_cast<double>(k % kPerEdge), row = static_cast<double>(k / kPerEdge);
+  return {(column - 0.5 * (kPerEdge - 1) + jitter_x) * kFilmSpacing, (row - 0.5 * (kPerEdge - 1) + jitter_y) * kFilmSpacing, 0.0};
+}
 
-  BulkSolver solver;
-  Engine engine;
-  BulkFields fields;
-  double time = 0;
-  std::uint64_t step = 0;
+struct SheetRun : testing::BulkRun {
+  SheetRun(MPI_Comm comm, const BulkParams& params)
+      : BulkRun(comm, params, kBulkSpacing, kPerEdge * kPerEdge, sheet_position) {}
+  std::vector<double> positions() { return gather(fields.position, 3); }
 };
 
 // Sizes of the friends-of-friends clusters at the linking length, largest first.
@@ -165,8 +116,8 @@ TEST(BulkSheetTearing, TheTensionLimitDelaysTheTear) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
-    std::printf("sheet tear time: tau 1 %.4f s, tau 0.15 %.4f s; tau 1 at 0.05 s: %zu pieces, largest %zu of %d\n", t_full,
-                t_limited, shattered.size(), shattered.front(), kPerEdge * kPerEdge);
+    std::printf("sheet tear time: tau 1 %.4f s, tau 0.15 %.4f s; tau 1 at 0.05 s: %zu pieces, largest %zu of %llu\n", t_full,
+                t_limited, shattered.size(), shattered.front(), static_cast<unsigned long long>(kPerEdge * kPerEdge));
 }
 
 // The tension floor's branch taken by most particles, and the tear, the same at any rank count.
