@@ -42,7 +42,10 @@ CellGrid::CellGrid(std::span<const double> positions, std::span<const std::uint6
   for (size_t k = 0; k < n;) {
     size_t end = k + 1;
     while (end < n && key[order_[end]] == key[order_[k]]) ++end;
-    cells_.emplace(key[order_[k]], std::make_pair(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(end)));
+    const auto begin32 = static_cast<std::uint32_t>(k), end32 = static_cast<std::uint32_t>(end);
+    cells_.emplace(key[order_[k]], std::make_pair(begin32, end32));
+    const double* x = &positions[3 * order_[k]];
+    occupied_.push_back({coordinate(x[0]), coordinate(x[1]), coordinate(x[2]), begin32, end32});
     k = end;
   }
 }
