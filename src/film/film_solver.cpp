@@ -65,6 +65,7 @@ void FilmSolver::refresh_after_particles_changed(StepContext& context) {
 void FilmSolver::save_state(PhysicsState& state) const {
   state.scalars["film.spacing"] = spacing_;
   if (bubbles_opened_) state.scalars["film.bubbles_opened"] = 1.0;
+  state.scalars["film.bubble_columns"] = static_cast<double>(bubble_columns_);
   std::vector<double> constants, ambient;
   for (const BubbleGas& b : bubbles_) {
     constants.push_back(b.gas_constant);
@@ -96,6 +97,12 @@ void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
       bubbles[b].ambient_pressure = ambient->second[b];
     }
   }
+  // A checkpoint from before film.bubble_columns: the bubbles it holds, or after a puncture the
+  // one bubble every closed-bubble scene names (coupled_scene.cpp, film_scene.cpp).
+  if (auto columns = state.scalars.find("film.bubble_columns"); columns != state.scalars.end())
+    bubble_columns_ = static_cast<size_t>(columns->second);
+  else
+    bubble_columns_ = bubbles_opened_ && params_.closed_bubble ? 1 : bubbles.size();
   auto reseeded = state.scalars.find("film.reseeded_particles");
   auto reseeded_volume = state.scalars.find("film.reseeded_volume");
   reseeded_particles_ = reseeded != state.scalars.end() ? reseeded->second : 0.0;
@@ -118,7 +125,7 @@ std::vector<std::string> FilmSolver::diagnostic_columns() const {
     columns.push_back("reseeded_particles");
     columns.push_back("reseeded_volume_m3");
   }
-  for (size_t b = 0; b < bubbles_.size(); ++b) {
+  for (size_t b = 0; b < bubble_columns_; ++b) {
     columns.push_back("bubble" + std::to_string(b) + "_volume_m3");
     columns.push_back("bubble" + std::to_string(b) + "_pressure_Pa");
   }
@@ -136,6 +143,11 @@ std::vector<double> FilmSolver::diagnostic_row(const FilmDiagnostics& d) const {
   for (const BubbleGas& b : d.bubbles) {
     row.push_back(b.volume);
     row.push_back(b.pressure);
+  }
+  // After a puncture the bubbles are gone but their columns stay.
+  for (size_t b = d.bubbles.size(); b < bubble_columns_; ++b) {
+    row.push_back(std::numeric_limits<double>::quiet_NaN());
+    row.push_back(std::numeric_limits<double>::quiet_NaN());
   }
   return row;
 }
@@ -236,6 +248,7 @@ void FilmSolver::setup(StepContext& context, const FilmSetupOptions& options) {
     if (count > 1e6) fail("film setup: bubble index " + std::to_string(count - 1) + " is implausibly large");
     bubbles_.resize(static_cast<size_t>(count));
   }
+  bubble_columns_ = bubbles_.size();
 
   if (has_walls()) {
     // Rim particles move with their solid from the first step on (the divergence reads u).

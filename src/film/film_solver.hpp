@@ -207,6 +207,9 @@ class FilmSolver {
   double wall_phi_time_ = 0.0;
   bool wall_phi_valid_ = false;
   bool bubbles_opened_ = false;
+  // Bubbles with diagnostics columns: those of the set-up, kept after a puncture (their values
+  // NaN) and checkpointed, so a restart appends to the same columns.
+  size_t bubble_columns_ = 0;
   StepStart step_start_;
 };
 

@@ -1,7 +1,6 @@
 #include "scenes/coupled_scene.hpp"
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "bulk/bulk_solver.hpp"
@@ -177,7 +176,6 @@ class CoupledPhysics final : public Physics {
 
   std::vector<std::string> diagnostic_columns() const override {
     std::vector<std::string> c = film_.diagnostic_columns();
-    film_columns_ = c.size();  // the bubble columns go at a puncture: their values become NaN
     for (const auto& b : bulk_.diagnostic_columns()) c.push_back(b);
     for (const char* name : {"transfers_film_to_bulk", "transfers_bulk_to_film", "total_mass_kg", "total_momentum_x_kg_m_s",
                              "total_momentum_y_kg_m_s", "total_momentum_z_kg_m_s", "film_surfactant_amount_m2",
@@ -188,7 +186,6 @@ class CoupledPhysics final : public Physics {
   }
   std::vector<double> diagnostics(StepContext& context) override {
     std::vector<double> row = film_.diagnostic_row(film_.diagnostics(context));
-    row.resize(film_columns_, std::numeric_limits<double>::quiet_NaN());
     for (double v : bulk_.diagnostic_row(bulk_.diagnostics(context))) row.push_back(v);
     const CoupledTotals t = coupled_totals(context, film_, bulk_);
     for (double v : {static_cast<double>(film_to_bulk_), static_cast<double>(bulk_to_film_), t.mass, t.momentum[0],
@@ -224,7 +221,6 @@ class CoupledPhysics final : public Physics {
   bool punctured_ = false;
   double mass_error_ = 0.0, momentum_error_ = 0.0, surfactant_error_ = 0.0;
   PhysicsState restored_;
-  mutable size_t film_columns_ = 0;
 };
 
 }  // namespace

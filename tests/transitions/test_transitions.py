@@ -13,6 +13,8 @@
              ranks bitwise equal (the draws are keyed by id and step); the closed bubble at rest
              (no puncture) loses none; restarted at 2 ranks from the 1-rank run's checkpoint at
              0.1 s (erosion before and after it), it ends bitwise equal to the uninterrupted run;
+             resumed in a copy of its own output folder, its diagnostics keep their columns
+             (the bubble's, NaN after the puncture) and equal the uninterrupted run's rows;
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -229,6 +231,24 @@ elif scenario == "rupture_erosion":
                 "rupture_erosion: the restart ends at the same step", f"{final}")
         t.check(final is not None and digest(final) == digest(final_checkpoint(ref)),
                 "rupture_erosion: restarted (1 -> 2 ranks) bitwise equal to the uninterrupted run")
+        # Resumed in its own output folder, as a batch job does after its time limit: the
+        # diagnostics file is kept and appended to, with the columns it has. The bubble's columns
+        # stay after the puncture (NaN), so the restart finds the same header.
+        resumed = os.path.join(work, "resumed")
+        shutil.copytree(ref, resumed)
+        mid_copy = os.path.join(resumed, "checkpoints", os.path.basename(mid))
+        rc, out, err, _ = run(1, RUPTURE_EROSION + ["-set", f"run.output_dir={resumed}", "-restart", mid_copy], timeout=240)
+        t.check(rc == 0 and "restarted from" in out, "rupture_erosion: resumed in its own output folder after the puncture",
+                out + err)
+        ref_rows, resumed_rows = rows(ref), rows(resumed)
+        steady = [k for k in ref_rows[0] if k != "wall_s"]
+        t.check(list(resumed_rows[0]) == list(ref_rows[0]) and "bubble0_volume_m3" in resumed_rows[0],
+                "rupture_erosion: the resumed diagnostics keep their columns, the bubble's too")
+        t.check([[r[k] for k in steady] for r in resumed_rows] == [[r[k] for k in steady] for r in ref_rows],
+                "rupture_erosion: the resumed diagnostics rows equal the uninterrupted run's (but wall_s)",
+                f"{len(resumed_rows)} rows against {len(ref_rows)}")
+        t.check(ref_rows[-1]["bubble0_volume_m3"] == "nan", "rupture_erosion: the bubble columns are NaN after the puncture",
+                ref_rows[-1]["bubble0_volume_m3"])
 elif scenario == "dripping":
     ref = leg(1, DRIPPING, "np1")
     n = conservation(ref, "film_to_bulk", "dripping")
