@@ -10,7 +10,8 @@
 # pull the paper's model lacks; Perlin noise makes the film uneven).
 # NOT Taylor–Culick: with the erosion the edge moves at 1.8–2.2 v_TC (retraction plus erosion);
 # -set transitions.edge_erosion_speed=0 turns it off and recovers the earlier 0.46–0.66 v_TC
-# (4000 particles; 0.50–0.66 v_TC at 10,000; docs/validation/rupture.md). Measure:
+# (4000 particles; 0.50–0.66 v_TC at 10,000; 0.70–0.75 v_TC at 40,000 and 160,000, where the
+# hole stays open and its rim sheds ropes and drops; docs/validation/rupture.md). Measure:
 #   /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture --refit
 #   /usr/bin/python3 tools/rupture_structures.py out/bubble_rupture   (filaments and droplets)
 #   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 850 steps: 77 s at 1 rank, 42 s at 2 ranks on the idle 2-core machine)

@@ -43,6 +43,9 @@ def main():
     ap.add_argument("--up", default="0,0,1")
     ap.add_argument("--section", type=float, default=0.0, help="half-width of the side-view slab [m]; 0: none")
     ap.add_argument("--extent", type=float, default=0.6, help="half-width of each panel [m]")
+    ap.add_argument("--centre", default=None,
+                    help="x,y,z [m] the panels are centred on (with --extent, a close-up of the hole); "
+                         "default the first frame's film centroid")
     ap.add_argument("--structures", action="store_true", help="colour bulk particles by filament / droplet / single")
     ap.add_argument("--dot-scale", type=float, default=1.0,
                     help="multiplies the dot areas of film and bulk (smaller for finer runs: 0.5 at 4x, 0.3 at 16x the deck's particles)")
@@ -82,7 +85,7 @@ def main():
                     counts[st["kind"]] = counts.get(st["kind"], 0) + 1
             kinds[t] = (c, counts)
     first = picks[0][1]["position"] if len(picks[0][1]["position"]) else picks[0][2]
-    centre = first.mean(axis=0)
+    centre = first.mean(axis=0) if args.centre is None else np.array([float(v) for v in args.centre.split(",")])
     for col, (t, film, bulk) in enumerate(picks):
         for row in range(rows):
             ax = axes[row][col]
