@@ -50,6 +50,15 @@ def main():
     ap.add_argument("--dot-scale", type=float, default=1.0,
                     help="multiplies the dot areas of film and bulk (smaller for finer runs: 0.5 at 4x, 0.3 at 16x the deck's particles)")
     args = ap.parse_args()
+
+    def vector3(text, option):
+        try:
+            v = np.array([float(c) for c in text.split(",")])
+        except ValueError:
+            v = np.zeros(0)
+        if v.shape != (3,) or not np.all(np.isfinite(v)):
+            ap.error(f"{option} {text!r}: expected three numbers x,y,z")
+        return v
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -58,9 +67,10 @@ def main():
     times = [float(s) for s in args.times.split(",")]
     loaded = [load(p) for p in frames]
     picks = [min(loaded, key=lambda fr: abs(fr[0] - t)) for t in times]
-    view = np.array([float(v) for v in args.view.split(",")])
+    view = vector3(args.view, "--view")
     view /= np.linalg.norm(view)
-    up = np.array([float(v) for v in args.up.split(",")])
+    up = vector3(args.up, "--up")
+    centre_option = None if args.centre is None else vector3(args.centre, "--centre")
     up -= up.dot(view) * view
     up /= np.linalg.norm(up)
     right = np.cross(up, view)
@@ -85,7 +95,7 @@ def main():
                     counts[st["kind"]] = counts.get(st["kind"], 0) + 1
             kinds[t] = (c, counts)
     first = picks[0][1]["position"] if len(picks[0][1]["position"]) else picks[0][2]
-    centre = first.mean(axis=0) if args.centre is None else np.array([float(v) for v in args.centre.split(",")])
+    centre = first.mean(axis=0) if centre_option is None else centre_option
     for col, (t, film, bulk) in enumerate(picks):
         for row in range(rows):
             ax = axes[row][col]

@@ -97,12 +97,7 @@ void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
       bubbles[b].ambient_pressure = ambient->second[b];
     }
   }
-  // A checkpoint from before film.bubble_columns: the bubbles it holds, or after a puncture the
-  // one bubble every closed-bubble scene names (coupled_scene.cpp, film_scene.cpp).
-  if (auto columns = state.scalars.find("film.bubble_columns"); columns != state.scalars.end())
-    bubble_columns_ = static_cast<size_t>(columns->second);
-  else
-    bubble_columns_ = bubbles_opened_ && params_.closed_bubble ? 1 : bubbles.size();
+  bubble_columns_ = bubble_columns_from_checkpoint(state, bubbles_opened_, params_.closed_bubble, bubbles.size());
   auto reseeded = state.scalars.find("film.reseeded_particles");
   auto reseeded_volume = state.scalars.find("film.reseeded_volume");
   reseeded_particles_ = reseeded != state.scalars.end() ? reseeded->second : 0.0;
@@ -113,6 +108,20 @@ void FilmSolver::load_state(StepContext& context, const PhysicsState& state) {
   time_ = saved_time != state.scalars.end() ? saved_time->second : 0.0;
   reseeded_volume_ = reseeded_volume != state.scalars.end() ? reseeded_volume->second : 0.0;
   restore(context, spacing->second, std::move(bubbles));
+}
+
+size_t bubble_columns_from_checkpoint(const PhysicsState& state, bool bubbles_opened, bool closed_bubble,
+                                      size_t bubbles_held) {
+  auto saved = state.scalars.find("film.bubble_columns");
+  // A checkpoint from before film.bubble_columns: the bubbles it holds, or after a puncture the
+  // one bubble every closed-bubble scene names (coupled_scene.cpp, film_scene.cpp).
+  if (saved == state.scalars.end()) return bubbles_opened && closed_bubble ? 1 : bubbles_held;
+  const double columns = saved->second;
+  if (!(std::isfinite(columns) && columns == std::floor(columns) && columns >= static_cast<double>(bubbles_held) &&
+        columns <= 1e6))
+    fail("film restart: the checkpoint's film.bubble_columns is " + std::to_string(columns) +
+         "; expected a whole number from the " + std::to_string(bubbles_held) + " bubbles it holds to 1e6");
+  return static_cast<size_t>(columns);
 }
 
 std::vector<std::string> FilmSolver::diagnostic_columns() const {

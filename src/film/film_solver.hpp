@@ -213,4 +213,10 @@ class FilmSolver {
   StepStart step_start_;
 };
 
+// The bubbles with diagnostics columns after a restart: the checkpoint's film.bubble_columns
+// (checked: a whole number from bubbles_held to 1e6), or for a checkpoint written before that key,
+// bubbles_held, or 1 after a puncture of a closed bubble (the columns its run wrote).
+size_t bubble_columns_from_checkpoint(const PhysicsState& state, bool bubbles_opened, bool closed_bubble,
+                                      size_t bubbles_held);
+
 }  // namespace tfsph

@@ -19,7 +19,8 @@ namespace tfsph::testing {
 
 struct BulkRun {
   // count particles, particle k at position_of(k); H = kernel_radius × spacing, and a particle
-  // of zero mass gets the lattice mass ρ0 spacing³ (BulkSolver::setup).
+  // of zero mass gets the lattice mass (BulkSolver::setup: ρ0 over the kernel sum of a lattice
+  // of that spacing, within 0.3% of ρ0 spacing³ at H = 2.3 Δx).
   BulkRun(MPI_Comm comm, const BulkParams& params, double spacing, std::uint64_t count,
           const std::function<std::array<double, 3>(std::uint64_t)>& position_of, std::vector<ImplicitSolid> solids = {},
           EngineSettings settings = EngineSettings{})

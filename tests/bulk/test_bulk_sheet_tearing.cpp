@@ -32,7 +32,8 @@ constexpr double kLinking = 1.5 * kBulkSpacing;              // tools/rupture_st
 
 BulkParams sheet_params(bool clamp, double tau) {
   BulkParams p;
-  p.density = 0.0767;  // ρ0 = m/Δx_b³ for the film particle's mass 1.57e-7 kg
+  p.density = 0.0767;  // ρ0 = m/Δx_b³ for the film particle's mass 1.57e-7 kg (the sheet gets the
+                       // lattice mass of BulkSolver::setup, 1.566e-7 kg)
   p.sound_speed = 1.0;
   p.viscosity = 1e-3;
   p.surface_tension = 1e-5;
@@ -93,7 +94,7 @@ double tear_time(SheetRun& run, double limit) {
 
 // Tear times measured with this sheet (7 jitter seeds, 1 rank; the sheet held to 0.4 s at τ <= 0.05):
 //   τ = 1: 0.013–0.019 s,  0.5: 0.017–0.023,  0.3: 0.028–0.039,  0.15: 0.064–0.071,  0.1: 0.105–0.21.
-// The bounds below sit a factor 1.6–2 outside those ranges, so a tension floor that is not applied
+// The bounds below sit a factor 1.6–2.1 outside those ranges, so a tension floor that is not applied
 // (τ = 0.15 tearing like τ = 1) or applied as the clamp (never tearing) fails.
 TEST(BulkSheetTearing, TheTensionLimitDelaysTheTear) {
   SheetRun clamped(MPI_COMM_WORLD, sheet_params(true, 1.0)), full(MPI_COMM_WORLD, sheet_params(false, 1.0)),
@@ -108,7 +109,7 @@ TEST(BulkSheetTearing, TheTensionLimitDelaysTheTear) {
   EXPECT_GT(t_limited, 2.0 * t_full);  // measured 3.5–4.8×
   // Once torn, the full tension shatters the sheet into short chains and drops (23–34 pieces at
   // 0.05 s, the largest 11–28% of the sheet, 7 seeds); τ = 0.15 has torn the sheet into a few
-  // large pieces by 0.12 s (3–11 pieces at 0.1 s, largest 32–98%).
+  // large pieces (at 0.1 s: 3–11 pieces, the largest 32–98%).
   full.run_to(0.05);
   const std::vector<size_t> shattered = piece_sizes(full.positions());
   EXPECT_GE(shattered.size(), 15u);

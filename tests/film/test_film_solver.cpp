@@ -140,6 +140,33 @@ TEST(FilmSolver, BadScenesGiveClearErrors) {
   }
 }
 
+// The diagnostics columns of the bubbles after a restart (a resumed run appends to the file it
+// wrote, so the header must come back the same, also after a puncture removed the bubbles).
+TEST(FilmSolver, BubbleColumnsComeBackFromTheCheckpoint) {
+  PhysicsState saved;
+  saved.scalars["film.bubble_columns"] = 1.0;
+  EXPECT_EQ(bubble_columns_from_checkpoint(saved, true, true, 0), 1u);   // punctured: no bubble, its columns
+  EXPECT_EQ(bubble_columns_from_checkpoint(saved, false, true, 1), 1u);  // closed
+  // Written before the key: the bubbles held, or after a puncture the one bubble a scene names.
+  const PhysicsState old;
+  EXPECT_EQ(bubble_columns_from_checkpoint(old, false, true, 1), 1u);
+  EXPECT_EQ(bubble_columns_from_checkpoint(old, true, true, 0), 1u);
+  EXPECT_EQ(bubble_columns_from_checkpoint(old, false, false, 0), 0u);  // an open film
+  // A damaged value names the key instead of a loop over 2^64 columns or a short row later.
+  for (double bad : {std::nan(""), -1.0, 0.5, 2e6}) {
+    PhysicsState damaged;
+    damaged.scalars["film.bubble_columns"] = bad;
+    try {
+      bubble_columns_from_checkpoint(damaged, true, true, 0);
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("film.bubble_columns"), std::string::npos) << e.what();
+    }
+  }
+  saved.scalars["film.bubble_columns"] = 0.0;  // fewer columns than bubbles held
+  EXPECT_THROW(bubble_columns_from_checkpoint(saved, false, true, 1), Error);
+}
+
 TEST(FilmSolver, TooFastParticlesStopTheRunWithTheirIds) {
   FilmParams p = bubble_params();
   p.closed_bubble = false;

@@ -170,6 +170,24 @@ TEST(CellList, UniformBoxesMatchTheRowByRowBuilder) {
   }
 }
 
+// A rank's real layout: owned particles in its region (x < 0), ghosts in a halo beside it
+// (0 <= x < radius), so whole cells hold only ghosts and are never gathered for themselves.
+TEST(CellList, OwnedRegionWithAGhostHaloMatchesTheRowByRowBuilder) {
+  std::mt19937_64 rng(17);
+  const double radius = 0.12;
+  std::uniform_real_distribution<double> owned_x(-1.0, 0.0), halo_x(0.0, radius), across(-0.5, 0.5);
+  Cloud c;
+  const size_t n_owned = 4000, n_ghosts = 600;
+  for (size_t p = 0; p < n_owned + n_ghosts; ++p) {
+    c.x.push_back(p < n_owned ? owned_x(rng) : halo_x(rng));
+    c.x.push_back(across(rng));
+    c.x.push_back(across(rng));
+  }
+  c.n_owned = n_owned;
+  shuffled_ids(c, rng);
+  check(c, radius, "owned region and ghost halo");
+}
+
 TEST(CellList, ThinSphericalSheetMatchesTheRowByRowBuilder) {
   std::mt19937_64 rng(12);
   const size_t n = 8000;
