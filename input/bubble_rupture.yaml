@@ -14,7 +14,7 @@
 # hole stays open and its rim sheds ropes and drops; docs/validation/rupture.md). Measure:
 #   /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture --refit
 #   /usr/bin/python3 tools/rupture_structures.py out/bubble_rupture   (filaments and droplets)
-#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 850 steps: 51 s at 1 rank, 29 s at 2 ranks on the idle 2-core machine; 77 and 42 s before the cell-by-cell neighbour build)
+#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 850 steps: 51 s at 1 rank, 29 s at 2 ranks on the idle 2-core machine; 73 and 37 s before the cell-by-cell neighbour build)
 # Four times the particles (40,000; 1.2 s in 336 s on 2 ranks; twice the filaments and droplets):
 #   -set scene.film_particles=40000 -set scene.bulk.spacing=0.00635 -set bulk.density=0.1534
 # The paper's resolution (160,000; 1.0 s in 27 min on 2 ranks; 4× the filaments, 6× the droplets):
