@@ -86,7 +86,7 @@ std::vector<size_t> piece_sizes(const std::vector<double>& x) {
 // `limit` if it held.
 double tear_time(SheetRun& run, double limit) {
   while (run.time < limit) {
-    run.run_to(std::min(limit, run.time + run.solver.stable_dt(run.engine)));
+    run.step_once(std::min(run.solver.stable_dt(run.engine), limit - run.time));
     if (piece_sizes(run.positions()).size() > 1) return run.time;
   }
   return limit;
