@@ -19,6 +19,9 @@
 #   -set scene.film_particles=40000 -set scene.bulk.spacing=0.00635 -set bulk.density=0.1534
 # The paper's resolution (160,000; 1.0 s in 27 min on 2 ranks; 4× the filaments, 6× the droplets):
 #   -set scene.film_particles=160000 -set scene.bulk.spacing=0.003175 -set bulk.density=0.3068
+# Holes nucleating over the film (a tfsph addition, off here): holes open all over the bubble and
+# their rims merge into a web (docs/validation/rupture.md, "Perforation"):
+#   -set transitions.perforation.rate=15 -set transitions.perforation.radius=0.05 -set transitions.perforation.time=0.05
 schema_version: 1
 run:
   end_time: 1.6             # s: the edge travels 0.3 m at the Taylor–Culick speed

@@ -6,6 +6,11 @@ namespace tfsph::vec3 {
 
 inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline double norm(const double* a) { return std::sqrt(dot(a, a)); }
+// |a − b|², summed in x, y, z order (the same double as accumulating the squares in a loop from 0).
+inline double distance2(const double* a, const double* b) {
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
 inline void sub(const double* a, const double* b, double* out) {
   out[0] = a[0] - b[0];
   out[1] = a[1] - b[1];

@@ -155,11 +155,15 @@ class CoupledPhysics final : public Physics {
     bulk_.advance(context, dt, time, step);
     const bool puncture_now = !punctured_ && params_.puncture.time >= 0.0 && time + dt >= params_.puncture.time;
     CoupledTotals before, after;
-    const TransitionCounts counts = run_transitions(context, film_, bulk_, params_, skin_, puncture_now, &before, &after, dt, step);
+    const TransitionCounts counts =
+        run_transitions(context, film_, bulk_, params_, skin_, puncture_now, &before, &after, dt, step, time);
     if (puncture_now) {
       film_.open_bubbles(context);
       punctured_ = true;
     }
+    // A hole nucleated in a closed bubble opens it too (its gas escapes), puncture or not.
+    const bool perforating = params_.perforation.rate > 0.0 && time + dt >= params_.perforation.time;
+    if (perforating && counts.film_to_bulk > 0 && !film_.bubbles_opened()) film_.open_bubbles(context);
     if (counts.film_to_bulk + counts.bulk_to_film > 0) {
       film_to_bulk_ += counts.film_to_bulk;
       bulk_to_film_ += counts.bulk_to_film;

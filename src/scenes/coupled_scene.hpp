@@ -8,8 +8,9 @@
 //   film step (FilmSolver::advance, ending with the height pass)
 //   bulk step (BulkSolver::advance, ending with density and normals)
 //   [the step that reaches transitions.puncture.time: puncture, then FilmSolver::open_bubbles]
-//   transitions (run_transitions: decide on the state at the end of the step, move, rebuild both
-//   species, recompute the film's h and the bulk's ρ, p, n)
+//   transitions (run_transitions: decide on the state at the end of the step, with the holes of
+//   transitions.perforation.* from the step that reaches its time on, move, rebuild both species,
+//   recompute the film's h and the bulk's ρ, p, n; the first perforation transfer opens the bubbles)
 // Drop k (k = 0 .. count−1) is centred at c + (ring cos 2πk/count, ring sin 2πk/count, height);
 // its particles are the lattice points of spacing scene.bulk.spacing inside the sphere, numbered
 // kFirstBulkId + running index over the drops in order (x fastest), so ids do not depend on ranks.

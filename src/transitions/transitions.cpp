@@ -10,6 +10,7 @@
 #include "core/exact_sum.hpp"
 #include "film/edge_tension.hpp"
 #include "film/transport.hpp"
+#include "geometry/vec3.hpp"
 #include "neighbors/cross_neighbors.hpp"
 
 namespace tfsph {
@@ -36,6 +37,26 @@ TransitionParams transition_params_from_deck(const Deck& deck) {
   p.puncture.center = deck.vector3("transitions.puncture.center");
   p.puncture.radius = deck.real("transitions.puncture.radius");
   p.puncture.speed = deck.real("transitions.puncture.speed");
+  p.perforation.rate = deck.real("transitions.perforation.rate");
+  p.perforation.radius = deck.real("transitions.perforation.radius");
+  p.perforation.time = deck.real("transitions.perforation.time");
+  p.perforation.front_speed = deck.real("transitions.perforation.front_speed");
+  // A rate with no hole size would silently do nothing; name the radius's line if it was given.
+  if (p.perforation.rate > 0.0 && !(p.perforation.radius > 0.0))
+    throw Error(deck.origin(deck.is_set("transitions.perforation.radius") ? "transitions.perforation.radius"
+                                                                          : "transitions.perforation.rate") +
+                ": transitions.perforation.radius (" + std::to_string(p.perforation.radius) +
+                " m) must be > 0 when transitions.perforation.rate (" + std::to_string(p.perforation.rate) +
+                " 1/(m²·s)) is: a hole of radius 0 takes no particle");
+  // The front spreads from the puncture: without one its centre would be a default point.
+  if (p.perforation.rate > 0.0 && p.perforation.front_speed > 0.0 && p.puncture.time < 0.0)
+    throw Error(deck.origin("transitions.perforation.front_speed") + ": transitions.perforation.front_speed (" +
+                std::to_string(p.perforation.front_speed) +
+                " m/s) spreads the holes from the puncture, but there is none (transitions.puncture.time < 0); "
+                "set a puncture or front_speed: 0");
+  if (p.perforation.rate > 0.0 && !p.film_to_bulk)
+    throw Error(deck.origin("transitions.perforation.rate") +
+                ": transitions.perforation.rate needs transitions.film_to_bulk: true (the hole's particles go to the bulk)");
   // 0 < r <= 1 would take a film of uniform h (h̄ = h) whole, and every step after it the thickest
   // part of what is left: the film empties in a cascade.
   if (!(p.max_thickness_ratio == 0.0 || p.max_thickness_ratio > 1.0))
@@ -99,6 +120,36 @@ void mark_edge_erosion(size_t n_owned, const std::uint64_t* ids, const double* o
   }
 }
 
+void mark_perforation_sites(size_t n_owned, const std::uint64_t* ids, const double* x, const double* half_volume,
+                            const double* h, const double* boundary, double rate, double dt, std::uint64_t step,
+                            const CounterRandom& random, const std::array<double, 3>& front_centre,
+                            double front_radius, std::vector<char>& site) {
+  site.assign(n_owned, 0);
+  if (!(rate > 0.0) || !(dt > 0.0)) return;
+  const double front2 = front_radius * front_radius;
+  for (size_t i = 0; i < n_owned; ++i) {
+    if (boundary[i] != 0.0) continue;
+    if (front_radius >= 0.0 && !(vec3::distance2(&x[3 * i], front_centre.data()) < front2)) continue;
+    const double p = -std::expm1(-rate * (half_volume[i] / h[i]) * dt);
+    if (random.uniform(ids[i], step, RandomStream::kTransition, 1) < p) site[i] = 1;
+  }
+}
+
+void mark_within_sites(size_t n_owned, const double* x, const double* boundary, const std::vector<double>& sites,
+                       double radius, std::vector<char>& out) {
+  if (out.size() < n_owned) out.resize(n_owned, 0);
+  const double r2 = radius * radius;
+  for (size_t i = 0; i < n_owned; ++i) {
+    if (boundary[i] != 0.0) continue;
+    for (size_t s = 0; s + 2 < sites.size(); s += 3) {
+      if (vec3::distance2(&x[3 * i], &sites[s]) < r2) {
+        out[i] = 1;
+        break;
+      }
+    }
+  }
+}
+
 void find_merge_targets(size_t n_bulk, const double* xb, const double* ub, const double* xf, const double* nf,
                         const double* uf, const std::uint64_t* film_ids, const NeighborList& cross,
                         double merge_radius, double merge_distance, std::vector<long>& target) {
@@ -109,11 +160,7 @@ void find_merge_targets(size_t n_bulk, const double* xb, const double* ub, const
     long best = -1;
     double best_d2 = std::numeric_limits<double>::infinity();
     for (std::uint32_t s : cross.of(b)) {
-      double d2 = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        const double e = xb[3 * b + k] - xf[3 * s + k];
-        d2 += e * e;
-      }
+      const double d2 = vec3::distance2(&xb[3 * b], &xf[3 * s]);
       if (d2 < r2 && d2 < best_d2) {
         best_d2 = d2;
         best = s;
@@ -138,12 +185,7 @@ void puncture_film(size_t n_owned, const double* x, const double* normal, const 
   out.assign(n_owned, 0);
   for (size_t i = 0; i < n_owned; ++i) {
     if (boundary[i] != 0.0) continue;
-    double d2 = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double e = x[3 * i + k] - p.center[k];
-      d2 += e * e;
-    }
-    const double d = std::sqrt(d2);
+    const double d = std::sqrt(vec3::distance2(&x[3 * i], p.center.data()));
     if (d < p.radius) out[i] = 1;
     if (d < 2.0 * p.radius) {
       const double push = p.speed * (1.0 - d / (2.0 * p.radius));
@@ -210,7 +252,7 @@ struct NewBulk {
 
 TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSolver& bulk, const TransitionParams& params,
                                  double skin_fraction, bool puncture_now, CoupledTotals* before, CoupledTotals* after,
-                                 double dt, std::uint64_t step) {
+                                 double dt, std::uint64_t step, double time) {
   const FilmFields& ff = film.fields();
   const BulkFields& bf = bulk.fields();
   ParticleSet& F = context.particles(kFilm);
@@ -218,6 +260,8 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
 
   // Film → bulk decisions (owned film particles; neighbours' x and n).
   std::vector<char> leave(F.n_owned(), 0);
+  const Perforation& perforation = params.perforation;
+  const bool perforate_now = params.film_to_bulk && perforation.rate > 0.0 && time + dt >= perforation.time;
   if (puncture_now || params.film_to_bulk) {
     const FieldId reads[] = {ff.position, ff.normal};
     context.update_ghosts(kFilm, reads);
@@ -255,6 +299,34 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
                         F.data(ff.boundary), straight_edge_offset(film.params().kernel_radius), params.edge_threshold,
                         params.edge_erosion_speed, dt, step, CounterRandom(params.seed), leave);
     }
+  }
+  if (perforate_now) {
+    if (!(dt > 0.0)) fail("transitions.perforation.rate > 0 needs the step's dt (run_transitions called with dt <= 0)");
+    std::vector<char> site;
+    const double front_radius =
+        perforation.front_speed > 0.0 ? perforation.front_speed * std::max(0.0, time + dt - perforation.time) : -1.0;
+    mark_perforation_sites(F.n_owned(), F.ids().data(), F.data(ff.position), F.data(ff.half_volume), F.data(ff.h),
+                           F.data(ff.boundary), perforation.rate, dt, step, CounterRandom(params.seed),
+                           params.puncture.center, front_radius, site);
+    std::vector<double> local;
+    for (size_t i = 0; i < site.size(); ++i)
+      if (site[i])
+        for (int k = 0; k < 3; ++k) local.push_back(F.data(ff.position)[3 * i + k]);
+    // Every rank tests its particles against all sites (few per step), so a hole across a rank
+    // boundary opens on both sides.
+    const MPI_Comm comm = context.comm();
+    int size = 1;
+    check_mpi(MPI_Comm_size(comm, &size), "MPI_Comm_size (perforation sites)");
+    const int count = static_cast<int>(local.size());
+    std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
+    check_mpi(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm), "MPI_Allgather (perforation sites)");
+    for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    std::vector<double> sites(static_cast<size_t>(offsets[size - 1] + counts[size - 1]));
+    check_mpi(MPI_Allgatherv(local.data(), count, MPI_DOUBLE, sites.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                             comm),
+              "MPI_Allgatherv (perforation sites)");
+    if (!sites.empty())
+      mark_within_sites(F.n_owned(), F.data(ff.position), F.data(ff.boundary), sites, perforation.radius, leave);
   }
   if (puncture_now) {
     std::vector<char> punctured;

@@ -35,6 +35,14 @@
 // deck's lumpy, retracting edge (docs/validation/rupture.md). The draw is CounterRandom(run.seed)
 // keyed (id, step, kTransition), so the same on any rank count. v_e > 0 needs film_to_bulk.
 //
+// Perforation (transitions.perforation.*; a tfsph addition, docs/validation/rupture.md): from
+// the step that reaches perforation.time on, sites nucleate on the film as a Poisson process of `rate` per unit area and
+// time (mark_perforation_sites), with perforation.front_speed v_f > 0 only within v_f (t − time) of the
+// puncture's centre; every rank gathers all sites (MPI_Allgatherv) and sends its
+// free film particles within `radius` of one to the bulk. The hole's edge then retracts like the
+// puncture's, and where the rims of neighbouring holes meet they leave ligaments: the
+// fragmentation of a perforated sheet.
+//
 // Both directions keep mass and momentum exactly: 2m and m_b/2 are exact in binary floating point.
 // Decisions are gather-only functions of the state (neighbour lists in ascending id), so the set
 // of transfers does not depend on the rank count. Where it runs in the step: docs/architecture.md.
@@ -58,6 +66,15 @@ struct Puncture {
   double speed = 0.0;                       // m/s: inward push, along −n, tapering to 0 at 2 × radius
 };
 
+// Hole nucleation (a tfsph addition): sites drawn at `rate` per unit film area and time; the free
+// film particles within `radius` of a site go to the bulk.
+struct Perforation {
+  double rate = 0.0;    // 1/(m²·s); 0: off
+  double radius = 0.0;  // m
+  double time = 0.0;    // s: nucleation from this time on
+  double front_speed = 0.0;  // m/s: > 0, only within front_speed (t − time) of the puncture centre
+};
+
 struct TransitionParams {
   bool film_to_bulk = true;
   bool bulk_to_film = true;
@@ -71,6 +88,7 @@ struct TransitionParams {
   double merge_radius = 2.0;         // bulk spacings
   double merge_distance = 0.5;       // bulk spacings
   Puncture puncture;
+  Perforation perforation;
 };
 
 TransitionParams transition_params_from_deck(const Deck& deck);
@@ -95,6 +113,20 @@ void mark_edge_erosion(size_t n_owned, const std::uint64_t* ids, const double* o
                        const double* h, const double* boundary, double straight_edge_offset, double threshold,
                        double speed, double dt, std::uint64_t step, const CounterRandom& random,
                        std::vector<char>& out);
+
+// The perforation draw: site[i] = 1 when u_i < 1 − exp(−rate A_i Δt), A_i = V_i/h_i the film area
+// of particle i, u_i = random.uniform(ids[i], step, kTransition, 1) (draw 1: independent of the
+// erosion's draw 0); rim particles never. A Poisson process of `rate` sites per unit area and time.
+// front_radius >= 0: only particles within it of front_centre draw (the spreading front); < 0: all.
+void mark_perforation_sites(size_t n_owned, const std::uint64_t* ids, const double* x, const double* half_volume,
+                            const double* h, const double* boundary, double rate, double dt, std::uint64_t step,
+                            const CounterRandom& random, const std::array<double, 3>& front_centre,
+                            double front_radius, std::vector<char>& site);
+
+// out[i] = 1 for every owned free film particle within `radius` of one of the sites (xyz triples);
+// others are left as they are.
+void mark_within_sites(size_t n_owned, const double* x, const double* boundary, const std::vector<double>& sites,
+                       double radius, std::vector<char>& out);
 
 // target[b] = local film index of the nearest film particle s (ties: lower id) in cross[b] that
 // passes the merge test of bulk particle b, or −1. cross: bulk → film candidates within the merge
@@ -123,7 +155,8 @@ struct CoupledTotals {
 };
 CoupledTotals coupled_totals(StepContext& context, const FilmSolver& film, const BulkSolver& bulk);
 
-// Collective. Runs the transitions once (and the puncture when `puncture_now`). When any particle
+// Collective. Runs the transitions once (and the puncture when `puncture_now`; the perforation
+// when its rate is > 0 and time + dt >= perforation.time, `time` being the step's start). When any particle
 // moved, both species are rebuilt (particles_changed) and the derived fields recomputed: the film's
 // h (FilmSolver::restore) and the bulk's ρ, p, n (BulkSolver::restore). `before`/`after`, when
 // not null, receive the totals just before and just after the move (h of the transfer time), for the
@@ -131,6 +164,6 @@ CoupledTotals coupled_totals(StepContext& context, const FilmSolver& film, const
 // key; a positive edge_erosion_speed with dt <= 0 is an error).
 TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSolver& bulk, const TransitionParams& params,
                                  double skin_fraction, bool puncture_now, CoupledTotals* before, CoupledTotals* after,
-                                 double dt, std::uint64_t step);
+                                 double dt, std::uint64_t step, double time);
 
 }  // namespace tfsph

@@ -438,5 +438,105 @@ TEST(TransitionRules, HalfAndWholeMassesAreExact) {
   }
 }
 
+
+TEST(TransitionRules, PerforationSitesArePoissonInTheFilmArea) {
+  // 200,000 particles of area A = V/h = 1e-4 m² each, rate 5000 per m² and s, Δt = 0.01 s: each
+  // draws with p = 1 − exp(−5e-3) = 4.9875e-3, so the count of sites is binomial with mean ≈ 997.5
+  // and σ ≈ 31.5. The bound is 5σ: the draws are fixed by the seed, so the test is deterministic,
+  // and a wrong rate (a factor 2 in A, a missing Δt, the wrong sign of expm1) is off by ≥ 15σ.
+  const size_t n = 200000;
+  std::vector<std::uint64_t> ids(n);
+  std::vector<double> x(3 * n, 0.0), V(n, 1e-4 * 2e-7), h(n, 2e-7), boundary(n, 0.0);
+  for (size_t i = 0; i < n; ++i) ids[i] = 1000 + 7 * i;
+  boundary[5] = 1.0;  // a rim particle never nucleates
+  const CounterRandom random(2021);
+  const std::array<double, 3> centre{0.0, 0.0, 0.0};
+  std::vector<char> site;
+  mark_perforation_sites(n, ids.data(), x.data(), V.data(), h.data(), boundary.data(), 5e3, 0.01, 17, random, centre,
+                         -1.0, site);
+  const double p = -std::expm1(-5e3 * 1e-4 * 0.01);
+  const double mean = static_cast<double>(n - 1) * p, sigma = std::sqrt(mean * (1.0 - p));
+  const auto count = static_cast<double>(std::count(site.begin(), site.end(), 1));
+  EXPECT_NEAR(count, mean, 5.0 * sigma);
+  EXPECT_EQ(site[5], 0);
+  // The draw is a function of (seed, id, step): the same particles in another order draw the same.
+  std::vector<std::uint64_t> reversed(ids.rbegin(), ids.rend());
+  std::vector<char> site_reversed;
+  mark_perforation_sites(n, reversed.data(), x.data(), V.data(), h.data(), std::vector<double>(n, 0.0).data(), 5e3,
+                         0.01, 17, random, centre, -1.0, site_reversed);
+  for (size_t i = 0; i < n; ++i)
+    if (i != 5) {
+      ASSERT_EQ(site[i], site_reversed[n - 1 - i]) << i;
+    }
+  // Another step draws other sites; rate 0 or dt 0 none.
+  std::vector<char> other;
+  mark_perforation_sites(n, ids.data(), x.data(), V.data(), h.data(), boundary.data(), 5e3, 0.01, 18, random, centre, -1.0,
+                         other);
+  EXPECT_NE(site, other);
+  mark_perforation_sites(n, ids.data(), x.data(), V.data(), h.data(), boundary.data(), 0.0, 0.01, 17, random, centre, -1.0,
+                         other);
+  EXPECT_EQ(std::count(other.begin(), other.end(), 1), 0);
+  mark_perforation_sites(n, ids.data(), x.data(), V.data(), h.data(), boundary.data(), 5e3, 0.0, 17, random, centre, -1.0,
+                         other);
+  EXPECT_EQ(std::count(other.begin(), other.end(), 1), 0);
+}
+
+TEST(TransitionRules, PerforationFrontAndHoles) {
+  // A line of particles along x at 1 cm spacing, every one drawing (rate huge): with a front
+  // radius of 0.105 m about x = 0 only the 11 within it (x = 0 … 0.10) are sites.
+  const size_t n = 50;
+  std::vector<std::uint64_t> ids(n);
+  std::vector<double> x(3 * n, 0.0), V(n, 1e-4), h(n, 1.0), boundary(n, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    ids[i] = i;
+    x[3 * i] = 0.01 * static_cast<double>(i);
+  }
+  std::vector<char> site;
+  mark_perforation_sites(n, ids.data(), x.data(), V.data(), h.data(), boundary.data(), 1e12, 1.0, 3, CounterRandom(1),
+                         {0.0, 0.0, 0.0}, 0.105, site);
+  for (size_t i = 0; i < n; ++i) EXPECT_EQ(site[i], i <= 10 ? 1 : 0) << i;
+  // Holes of radius 0.025 m at x = 0.2 and 0.4: particles 18–22 and 38–42 (strictly inside), but
+  // not the rim particle 40; a particle already leaving stays marked.
+  boundary[40] = 1.0;
+  std::vector<char> out(n, 0);
+  out[0] = 1;
+  mark_within_sites(n, x.data(), boundary.data(), {0.2, 0.0, 0.0, 0.4, 0.0, 0.0}, 0.025, out);
+  for (size_t i = 0; i < n; ++i) {
+    const bool in = (i >= 18 && i <= 22) || (i >= 38 && i <= 42 && i != 40) || i == 0;
+    EXPECT_EQ(out[i], in ? 1 : 0) << i;
+  }
+}
+
+TEST(TransitionRules, PerforationNeedsARadiusAndFilmToBulk) {
+  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
+  EXPECT_NO_THROW(transition_params_from_deck(
+      Deck::from_text(head + "  perforation: {rate: 10, radius: 0.05, time: 0.1}\n", "t.yaml")));
+  EXPECT_NO_THROW(transition_params_from_deck(
+      Deck::from_text(head + "  film_to_bulk: false\n  perforation: {rate: 0, radius: 0}\n", "t.yaml")));
+  // Each bad deck and the line its error must name (the radius's when given, else the rate's).
+  struct Bad {
+    std::string text, key, line;
+  };
+  const Bad bad[] = {
+      {"  perforation:\n    rate: 10\n    radius: 0\n", "transitions.perforation.radius", "t.yaml:7"},
+      {"  perforation:\n    rate: 10\n", "transitions.perforation.radius", "t.yaml:6"},
+      {"  film_to_bulk: false\n  perforation:\n    rate: 10\n    radius: 0.05\n", "film_to_bulk", "t.yaml:7"},
+      {"  perforation:\n    rate: 10\n    radius: 0.05\n    front_speed: 1\n", "transitions.puncture.time", "t.yaml:8"},
+  };
+  for (const Bad& b : bad) {
+    try {
+      transition_params_from_deck(Deck::from_text(head + b.text, "t.yaml"));
+      ADD_FAILURE() << "accepted " << b.text;
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(b.line), std::string::npos) << m;
+      EXPECT_NE(m.find(b.key), std::string::npos) << m;
+    }
+  }
+  EXPECT_NO_THROW(transition_params_from_deck(Deck::from_text(
+      head + "  puncture: {time: 0.05, center: [0.5, 0, 0], radius: 0.05}\n  perforation: {rate: 10, radius: 0.05, front_speed: 1}\n",
+      "t.yaml")));
+}
+
 }  // namespace
 }  // namespace tfsph

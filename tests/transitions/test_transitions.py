@@ -15,6 +15,12 @@
              0.1 s (erosion before and after it), it ends bitwise equal to the uninterrupted run;
              resumed in a copy of its own output folder, its diagnostics keep their columns
              (the bubble's, NaN after the puncture) and equal the uninterrupted run's rows;
+  rupture_perforation  the same with hole nucleation (transitions.perforation.*) behind a front
+             spreading from the puncture at 1 m/s: several separate holes open, each particle
+             within the front's reach plus a hole radius of the puncture centre when it leaves, at
+             1, 2 and 3 ranks bitwise equal (sites drawn by (id, step), gathered on every rank);
+             restarted at 2 ranks from the 1-rank checkpoint at 0.15 s it ends bitwise equal; with
+             the rate 0 only the punctured leave;
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -65,6 +71,21 @@ RUPTURE_RIM = RUPTURE + ["-set", "run.end_time=0.6", "-set", "run.frame_interval
 RUPTURE_EROSION = RUPTURE + ["-set", "run.end_time=0.2", "-set", "run.frame_interval=0.05",
                              "-set", "checkpoint.time_interval=0.1",
                              "-set", "transitions.max_thickness_ratio=0", "-set", "transitions.edge_erosion_speed=0.5"]
+# The reduced rupture with hole nucleation as the only criterion after the puncture (holes of
+# 0.1 m, two film spacings at 1200 particles), to 0.25 s, frames every 0.025 s to follow where the
+# particles leave: over the whole film at 20 sites per m² and s (12.6 expected on the 3.14 m²
+# bubble, about 2 per m², sparse against the 8 per m² at which holes of that size touch), and
+# behind a front at 1 m/s at 2000 per m² and s (the front passes the punctured hole's edge at
+# 0.16 s; a few holes in the band it sweeps by 0.25 s). Holes from 0.06 s, a step after the
+# puncture's, so the puncture step's transfers are the punctured particles alone.
+PERFORATION_RADIUS, FRONT_SPEED, PERFORATION_TIME, PERFORATION_END = 0.1, 1.0, 0.06, 0.25
+RUPTURE_PERFORATION = RUPTURE + ["-set", f"run.end_time={PERFORATION_END}", "-set", "run.frame_interval=0.025",
+                                 "-set", "checkpoint.time_interval=0.15", "-set", "transitions.max_thickness_ratio=0",
+                                 "-set", "transitions.perforation.rate=20",
+                                 "-set", f"transitions.perforation.radius={PERFORATION_RADIUS}",
+                                 "-set", f"transitions.perforation.time={PERFORATION_TIME}"]
+RUPTURE_PERFORATION_FRONT = RUPTURE_PERFORATION + ["-set", "transitions.perforation.rate=2000",
+                                                   "-set", f"transitions.perforation.front_speed={FRONT_SPEED}"]
 PUNCTURE_TIME = 0.05  # transitions.puncture.time of input/bubble_rupture.yaml; a frame falls on it
 DRIPPING = [os.path.join(SOURCE_DIR, "input", "dripping.yaml"),
             "-set", "scene.film_particles=300", "-set", "run.end_time=0.5", "-set", "run.frame_interval=0.1",
@@ -116,11 +137,11 @@ def conservation(outdir, direction, what):
 
 
 
-def same_at_ranks(ref, args, what, ranks=(2, 3)):
+def same_at_ranks(ref, args, what, ranks=(2, 3), prefix=""):
     """The final state at each rank count in `ranks` is bitwise that of the 1-rank leg `ref`."""
     ref_digest = digest(final_checkpoint(ref))
     for np in ranks:
-        other = leg(np, args, f"np{np}")
+        other = leg(np, args, f"{prefix}np{np}")
         t.check(digest(final_checkpoint(other)) == ref_digest, f"{what} at {np} ranks bitwise equal to 1 rank")
 
 def puncture_state(outdir):
@@ -249,6 +270,90 @@ elif scenario == "rupture_erosion":
                 f"{len(resumed_rows)} rows against {len(ref_rows)}")
         t.check(ref_rows[-1]["bubble0_volume_m3"] == "nan", "rupture_erosion: the bubble columns are NaN after the puncture",
                 ref_rows[-1]["bubble0_volume_m3"])
+elif scenario == "rupture_perforation":
+    import numpy  # noqa: E402
+
+    def hole_particles(outdir, ids_after_puncture):
+        """[(time of the frame it is first bulk in, its film position in the frame before)] of
+        every particle that left after the puncture."""
+        frames = []
+        for path in sorted(glob.glob(os.path.join(outdir, "frames", "frame_*.h5"))):
+            with h5py.File(path, "r") as f:
+                frames.append({"t": float(f.attrs["time"]), "film_id": f["film/id"][:], "film_x": f["film/position"][:],
+                               "film_speed": numpy.linalg.norm(f["film/velocity"][:], axis=1).max(),
+                               "bulk_id": set(f["bulk/id"][:].tolist()) if "bulk/id" in f else set()})  # none before the puncture
+        found = []
+        for before, after in zip(frames, frames[1:]):
+            new = after["bulk_id"] - before["bulk_id"] - ids_after_puncture
+            pick = numpy.isin(before["film_id"], list(new))
+            # The film moves at most about its fastest speed × the frame interval (taken twice).
+            drift = 2.0 * before["film_speed"] * (after["t"] - before["t"])
+            found += [(after["t"], x, drift) for x in before["film_x"][pick]]
+        return found
+
+    def separate_holes(points):
+        """Groups of the positions linked at 1.5 film spacings (√(4πR²/N) = 5.1 cm at 1200)."""
+        link = 1.5 * numpy.sqrt(4.0 * numpy.pi * 0.5 ** 2 / 1200)
+        group = list(range(len(points)))
+
+        def root(i):
+            while group[i] != i:
+                group[i] = group[group[i]]
+                i = group[i]
+            return i
+        for i in range(len(points)):
+            for j in numpy.nonzero(numpy.linalg.norm(points[i + 1:] - points[i], axis=1) < link)[0]:
+                group[root(i)] = root(i + 1 + int(j))
+        return len({root(i) for i in range(len(points))})
+
+    # Over the whole film: separate holes, exact conservation, the same at 1, 2, 3 ranks and
+    # across a restart.
+    ref = leg(1, RUPTURE_PERFORATION, "np1")
+    n = conservation(ref, "film_to_bulk", "rupture_perforation")
+    punctured, ids_after_puncture = puncture_state(ref)
+    holes = hole_particles(ref, ids_after_puncture)
+    t.check(len(holes) == int(n) - punctured, "rupture_perforation: every later transfer is a hole's particle",
+            f"{len(holes)} found in the frames, {int(n) - punctured} transfers after the puncture")
+    n_holes = separate_holes(numpy.array([x for _, x, _ in holes])) if holes else 0
+    t.check(n_holes >= 4, "rupture_perforation: several separate holes open over the film",
+            f"{n_holes} groups of {len(holes)} particles")
+    print(f"film -> bulk transfers: {n:.0f} ({punctured} punctured), {len(holes)} in {n_holes} holes")
+    off = leg(1, RUPTURE_PERFORATION, "rate0", ["-set", "transitions.perforation.rate=0"])
+    punctured_off, _ = puncture_state(off)
+    n_off = float(rows(off)[-1]["transfers_film_to_bulk"])
+    t.check(punctured_off > 0 and n_off == punctured_off,
+            "rupture_perforation: with the rate 0 only the punctured particles transfer",
+            f"{n_off:.0f} transfers, {punctured_off} punctured")
+    same_at_ranks(ref, RUPTURE_PERFORATION, "rupture_perforation")
+    # Restart at 2 ranks from the 1-rank checkpoint at 0.15 s (holes before and after it): the
+    # draws are keyed by (id, step) and the front by the time, both restored.
+    checkpoints = sorted(glob.glob(os.path.join(ref, "checkpoints", "checkpoint_*.h5")))
+    t.check(len(checkpoints) >= 2, "rupture_perforation: a checkpoint before the end", str(checkpoints))
+    if len(checkpoints) >= 2:
+        with h5py.File(checkpoints[0], "r") as f:
+            bulk_mid = len(f["bulk/id"])
+        t.check(punctured < bulk_mid < n, "rupture_perforation: holes open both before and after the restart point",
+                f"{punctured} punctured, {bulk_mid} bulk particles at the checkpoint, {n:.0f} at the end")
+        outdir = os.path.join(work, "restart")
+        rc, out, err, _ = run(2, RUPTURE_PERFORATION + ["-set", f"run.output_dir={outdir}", "-restart", checkpoints[0]],
+                              timeout=240)
+        t.check(rc == 0 and "restarted from" in out, "rupture_perforation: restart at 2 ranks", out + err)
+        t.check(digest(final_checkpoint(outdir)) == digest(final_checkpoint(ref)),
+                "rupture_perforation: restarted (1 -> 2 ranks) bitwise equal to the uninterrupted run")
+    # Behind the front: a site lies within v_f (t − t0) of the puncture centre when it nucleates,
+    # and its particles within the radius of it.
+    front = leg(1, RUPTURE_PERFORATION_FRONT, "front")
+    n_front = conservation(front, "film_to_bulk", "rupture_perforation front")
+    punctured_front, ids_front = puncture_state(front)
+    near = hole_particles(front, ids_front)
+    centre = numpy.array([0.5, 0.0, 0.0])
+    beyond = [numpy.linalg.norm(x - centre) - (FRONT_SPEED * (t_after - PERFORATION_TIME) + PERFORATION_RADIUS + drift)
+              for t_after, x, drift in near]
+    t.check(len(near) == int(n_front) - punctured_front and len(near) > 0,
+            "rupture_perforation: holes open behind the front", f"{len(near)} hole particles")
+    t.check(len(near) > 0 and max(beyond) < 0.0, "rupture_perforation: no hole ahead of the front",
+            f"farthest {max(beyond) if near else float('nan'):+.3f} m beyond the front's reach + radius + drift")
+    same_at_ranks(front, RUPTURE_PERFORATION_FRONT, "rupture_perforation front", ranks=(2,), prefix="front_")
 elif scenario == "dripping":
     ref = leg(1, DRIPPING, "np1")
     n = conservation(ref, "film_to_bulk", "dripping")
