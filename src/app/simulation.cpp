@@ -271,7 +271,7 @@ int Simulation::run() {
   const double wall_interval = deck_.real("checkpoint.wall_interval");
   const long long max_steps = deck_.integer("run.max_steps");
   const double dt_max = deck_.real("run.dt_max"), dt_min = deck_.real("run.dt_min");
-  next_checkpoint_time_ = time_interval > 0 ? (std::floor(time_ / time_interval) + 1) * time_interval : INFINITY;
+  next_checkpoint_time_ = time_interval > 0 ? next_multiple_after(time_, time_interval) : INFINITY;
 
   print_progress_header();
   if (!command_line_.restart) {
@@ -321,7 +321,7 @@ int Simulation::run() {
     bool checkpoint = step_interval > 0 && step_ % static_cast<std::uint64_t>(step_interval) == 0;
     if (time_ >= next_checkpoint_time_) {
       checkpoint = true;
-      next_checkpoint_time_ = (std::floor(time_ / time_interval) + 1) * time_interval;
+      next_checkpoint_time_ = next_multiple_after(time_, time_interval);
     }
     if (wall_interval > 0) {
       int due = wall_seconds() - last_checkpoint_wall_ >= wall_interval ? 1 : 0;

@@ -1,8 +1,17 @@
 #include "engine/time_driver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tfsph {
+
+double next_multiple_after(double time, double interval) {
+  double k = std::floor(time / interval) + 1.0;
+  // A time a few ulp below k·interval (the quotient rounded down, or a time accumulated over steps)
+  // is on it; 1e-9 of the interval is far below any step and far above the round-off.
+  if (k * interval - time <= 1e-9 * interval) k += 1.0;
+  return k * interval;
+}
 
 double TimeDriver::frame_time(std::int64_t frame) const {
   return std::min(end_time_, static_cast<double>(frame) * frame_interval_);

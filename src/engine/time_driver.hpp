@@ -5,6 +5,11 @@
 
 namespace tfsph {
 
+// The first multiple k·interval (k an integer, by multiplication) later than `time`, where a time
+// within 1e-9 interval below a multiple counts as on it (round-off): a run restarted at t = 1.2 with an interval of
+// 0.2 (1.2/0.2 = 5.999…) gets 1.4, not 1.2000000000000002, which the next step would reach.
+double next_multiple_after(double time, double interval);
+
 class TimeDriver {
  public:
   TimeDriver(double frame_interval, double end_time) : frame_interval_(frame_interval), end_time_(end_time) {}
