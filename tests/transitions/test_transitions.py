@@ -160,6 +160,15 @@ def puncture_state(outdir):
     return int(float(r[0]["transfers_film_to_bulk"])) if r else 0, frame or set()
 
 
+def only_punctured_leave(args, name, extra, what):
+    """Control leg at 1 rank: with the criterion under test off, the punctured particles are
+    the only transfers."""
+    off = leg(1, args, name, extra)
+    punctured_off, _ = puncture_state(off)
+    n_off = float(rows(off)[-1]["transfers_film_to_bulk"])
+    t.check(punctured_off > 0 and n_off == punctured_off, what, f"{n_off:.0f} transfers, {punctured_off} punctured")
+
+
 if scenario == "marangoni":
     ref = leg(1, MARANGONI, "np1")
     n = conservation(ref, "bulk_to_film", "marangoni")
@@ -195,12 +204,8 @@ elif scenario == "rupture_rim":
             f"edge {edge:.3f} rad, shed at {numpy.round(ang_b, 3).tolist()}")
     print(f"film -> bulk transfers: {n:.0f} ({punctured} punctured)")
     # Control: the criterion off (max_thickness_ratio = 0), the same 0.6 s: only the punctured leave.
-    off = leg(1, RUPTURE_RIM, "ratio0", ["-set", "transitions.max_thickness_ratio=0"])
-    punctured_off, _ = puncture_state(off)
-    n_off = float(rows(off)[-1]["transfers_film_to_bulk"])
-    t.check(punctured_off > 0 and n_off == punctured_off,
-            "rupture_rim: with max_thickness_ratio = 0 only the punctured particles transfer",
-            f"{n_off:.0f} transfers, {punctured_off} punctured")
+    only_punctured_leave(RUPTURE_RIM, "ratio0", ["-set", "transitions.max_thickness_ratio=0"],
+                         "rupture_rim: with max_thickness_ratio = 0 only the punctured particles transfer")
     same_at_ranks(ref, RUPTURE_RIM, "rupture_rim")
 elif scenario == "rupture_erosion":
     ref = leg(1, RUPTURE_EROSION, "np1")
@@ -318,12 +323,8 @@ elif scenario == "rupture_perforation":
     t.check(n_holes >= 4, "rupture_perforation: several separate holes open over the film",
             f"{n_holes} groups of {len(holes)} particles")
     print(f"film -> bulk transfers: {n:.0f} ({punctured} punctured), {len(holes)} in {n_holes} holes")
-    off = leg(1, RUPTURE_PERFORATION, "rate0", ["-set", "transitions.perforation.rate=0"])
-    punctured_off, _ = puncture_state(off)
-    n_off = float(rows(off)[-1]["transfers_film_to_bulk"])
-    t.check(punctured_off > 0 and n_off == punctured_off,
-            "rupture_perforation: with the rate 0 only the punctured particles transfer",
-            f"{n_off:.0f} transfers, {punctured_off} punctured")
+    only_punctured_leave(RUPTURE_PERFORATION, "rate0", ["-set", "transitions.perforation.rate=0"],
+                         "rupture_perforation: with the rate 0 only the punctured particles transfer")
     same_at_ranks(ref, RUPTURE_PERFORATION, "rupture_perforation")
     # Restart at 2 ranks from the 1-rank checkpoint at 0.15 s (holes before and after it): the
     # draws are keyed by (id, step) and the front by the time, both restored.
