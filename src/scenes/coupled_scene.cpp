@@ -162,8 +162,7 @@ class CoupledPhysics final : public Physics {
       punctured_ = true;
     }
     // A hole nucleated in a closed bubble opens it too (its gas escapes), puncture or not.
-    const bool perforating = params_.perforation.rate > 0.0 && time + dt >= params_.perforation.time;
-    if (perforating && counts.film_to_bulk > 0 && !film_.bubbles_opened()) film_.open_bubbles(context);
+    if (counts.perforated > 0 && !film_.bubbles_opened()) film_.open_bubbles(context);
     if (counts.film_to_bulk + counts.bulk_to_film > 0) {
       film_to_bulk_ += counts.film_to_bulk;
       bulk_to_film_ += counts.bulk_to_film;

@@ -262,6 +262,7 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
   std::vector<char> leave(F.n_owned(), 0);
   const Perforation& perforation = params.perforation;
   const bool perforate_now = params.film_to_bulk && perforation.rate > 0.0 && time + dt >= perforation.time;
+  std::uint64_t perforated_here = 0;
   if (puncture_now || params.film_to_bulk) {
     const FieldId reads[] = {ff.position, ff.normal};
     context.update_ghosts(kFilm, reads);
@@ -325,8 +326,14 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
     check_mpi(MPI_Allgatherv(local.data(), count, MPI_DOUBLE, sites.data(), counts.data(), offsets.data(), MPI_DOUBLE,
                              comm),
               "MPI_Allgatherv (perforation sites)");
-    if (!sites.empty())
-      mark_within_sites(F.n_owned(), F.data(ff.position), F.data(ff.boundary), sites, perforation.radius, leave);
+    if (!sites.empty()) {
+      std::vector<char> holed(F.n_owned(), 0);
+      mark_within_sites(F.n_owned(), F.data(ff.position), F.data(ff.boundary), sites, perforation.radius, holed);
+      for (size_t i = 0; i < holed.size(); ++i) {
+        perforated_here += holed[i];
+        leave[i] = leave[i] || holed[i];
+      }
+    }
   }
   if (puncture_now) {
     std::vector<char> punctured;
@@ -375,13 +382,15 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
   }
   if (target.empty()) target.assign(B.n_owned(), -1);
 
-  ExactAccumulator counts[2];
+  ExactAccumulator counts[3];
   counts[0].add(static_cast<double>(std::count(leave.begin(), leave.end(), 1)));
   counts[1].add(static_cast<double>(new_film.size()));
+  counts[2].add(static_cast<double>(perforated_here));
   context.sum(counts);
   TransitionCounts result;
   result.film_to_bulk = static_cast<std::uint64_t>(counts[0].value());
   result.bulk_to_film = static_cast<std::uint64_t>(counts[1].value());
+  result.perforated = static_cast<std::uint64_t>(counts[2].value());
   if (result.film_to_bulk + result.bulk_to_film == 0) return result;
 
   if (before) *before = coupled_totals(context, film, bulk);

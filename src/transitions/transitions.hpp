@@ -144,6 +144,7 @@ void puncture_film(size_t n_owned, const double* x, const double* normal, const 
 
 struct TransitionCounts {
   std::uint64_t film_to_bulk = 0, bulk_to_film = 0;  // global, this call
+  std::uint64_t perforated = 0;  // of film_to_bulk, those in a perforation hole (global)
 };
 
 // Whole-system totals (exact sums): film (both halves) + bulk.

@@ -20,7 +20,7 @@
              within the front's reach plus a hole radius of the puncture centre when it leaves, at
              1, 2 and 3 ranks bitwise equal (sites drawn by (id, step), gathered on every rank);
              restarted at 2 ranks from the 1-rank checkpoint at 0.15 s it ends bitwise equal; with
-             the rate 0 only the punctured leave;
+             the rate 0 only the punctured leave; without a puncture the first hole opens the bubble;
   dripping   the hemisphere hanging from a circular rim (rim scene run coupled, thickness
              criterion; reseeding off, as it adds mass) at 1 and 2 ranks: the drained bottom goes to the bulk, the rim particles
              stay film, total mass of both species is exactly constant, bitwise equal;
@@ -341,6 +341,18 @@ elif scenario == "rupture_perforation":
         t.check(rc == 0 and "restarted from" in out, "rupture_perforation: restart at 2 ranks", out + err)
         t.check(digest(final_checkpoint(outdir)) == digest(final_checkpoint(ref)),
                 "rupture_perforation: restarted (1 -> 2 ranks) bitwise equal to the uninterrupted run")
+    # No puncture: the first hole opens the closed bubble (its gas model off, the bubble's
+    # diagnostics NaN from that frame on), before it the bubble is closed.
+    unpunctured = leg(1, RUPTURE_PERFORATION, "no_puncture", ["-set", "transitions.puncture.time=-1"])
+    r = rows(unpunctured)
+    first = next((k for k, x in enumerate(r) if float(x["transfers_film_to_bulk"]) > 0), None)
+    t.check(first is not None and first > 0, "rupture_perforation: holes open without a puncture",
+            f"first transfer in row {first}")
+    if first:
+        t.check(all(x["bubble0_volume_m3"] != "nan" for x in r[:first]) and
+                all(x["bubble0_volume_m3"] == "nan" for x in r[first:]),
+                "rupture_perforation: the first hole opens the closed bubble",
+                str([x["bubble0_volume_m3"] for x in r]))
     # Behind the front: a site lies within v_f (t − t0) of the puncture centre when it nucleates,
     # and its particles within the radius of it.
     front = leg(1, RUPTURE_PERFORATION_FRONT, "front")
