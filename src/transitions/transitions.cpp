@@ -18,6 +18,20 @@ namespace tfsph {
 namespace {
 constexpr Species kFilm = Species::kFilm;
 constexpr Species kBulk = Species::kBulk;
+
+// Every rank's `local` values, concatenated in rank order, on every rank.
+std::vector<double> gather_on_all_ranks(MPI_Comm comm, const std::vector<double>& local) {
+  int size = 1;
+  check_mpi(MPI_Comm_size(comm, &size), "MPI_Comm_size (gather_on_all_ranks)");
+  const int count = static_cast<int>(local.size());
+  std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
+  check_mpi(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm), "MPI_Allgather (gather_on_all_ranks)");
+  for (size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(static_cast<size_t>(offsets.back() + counts.back()));
+  check_mpi(MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm),
+            "MPI_Allgatherv (gather_on_all_ranks)");
+  return all;
+}
 }  // namespace
 
 TransitionParams transition_params_from_deck(const Deck& deck) {
@@ -315,17 +329,7 @@ TransitionCounts run_transitions(StepContext& context, FilmSolver& film, BulkSol
         for (int k = 0; k < 3; ++k) local.push_back(F.data(ff.position)[3 * i + k]);
     // Every rank tests its particles against all sites (few per step), so a hole across a rank
     // boundary opens on both sides.
-    const MPI_Comm comm = context.comm();
-    int size = 1;
-    check_mpi(MPI_Comm_size(comm, &size), "MPI_Comm_size (perforation sites)");
-    const int count = static_cast<int>(local.size());
-    std::vector<int> counts(static_cast<size_t>(size)), offsets(static_cast<size_t>(size), 0);
-    check_mpi(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm), "MPI_Allgather (perforation sites)");
-    for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-    std::vector<double> sites(static_cast<size_t>(offsets[size - 1] + counts[size - 1]));
-    check_mpi(MPI_Allgatherv(local.data(), count, MPI_DOUBLE, sites.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                             comm),
-              "MPI_Allgatherv (perforation sites)");
+    const std::vector<double> sites = gather_on_all_ranks(context.comm(), local);
     if (!sites.empty()) {
       std::vector<char> holed(F.n_owned(), 0);
       mark_within_sites(F.n_owned(), F.data(ff.position), F.data(ff.boundary), sites, perforation.radius, holed);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
 #include <random>
 #include <string>
@@ -41,6 +42,27 @@ Patch patch() {
   }
   p.list = NeighborList::from_csr(offset, index);
   return p;
+}
+
+// The head of a transitions deck; the body that follows it starts on line 5.
+const std::string kTransitionsDeckHead =
+    "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
+
+// The transitions deck kTransitionsDeckHead + body is read without error.
+void expect_deck_accepted(const std::string& body) {
+  EXPECT_NO_THROW(transition_params_from_deck(Deck::from_text(kTransitionsDeckHead + body, "t.yaml"))) << body;
+}
+
+// The transitions deck kTransitionsDeckHead + body is refused with an error that contains each
+// of `words` (the place "t.yaml:LINE" and the keys it names).
+void expect_deck_error(const std::string& body, std::initializer_list<std::string> words) {
+  try {
+    transition_params_from_deck(Deck::from_text(kTransitionsDeckHead + body, "t.yaml"));
+    ADD_FAILURE() << "accepted\n" << body;
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    for (const std::string& w : words) EXPECT_NE(m.find(w), std::string::npos) << w << " not in: " << m;
+  }
 }
 
 TEST(TransitionRules, FilmToBulkByNeighboursAndCurvature) {
@@ -98,38 +120,18 @@ TEST(TransitionRules, RelativeThicknessLimitIsRTimesTheMeanAndNeedsRAboveOne) {
   for (size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], (i == 7 || i == 25) ? 1 : 0) << i;
   // The deck rule: r = 0 (off) or r > 1; 0 < r <= 1 would take the average particle, then the
   // next: an error naming the key and its place in the deck.
-  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
-  for (const char* ok : {"0", "1.1", "2"})
-    EXPECT_NO_THROW(transition_params_from_deck(Deck::from_text(head + "  max_thickness_ratio: " + ok + "\n", "t.yaml"))) << ok;
-  for (const char* bad : {"0.5", "1", "1.0"}) {
-    try {
-      transition_params_from_deck(Deck::from_text(head + "  max_thickness_ratio: " + bad + "\n", "t.yaml"));
-      ADD_FAILURE() << "accepted max_thickness_ratio " << bad;
-    } catch (const Error& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find("t.yaml:5"), std::string::npos) << m;
-      EXPECT_NE(m.find("transitions.max_thickness_ratio"), std::string::npos) << m;
-    }
-  }
+  for (const char* ok : {"0", "1.1", "2"}) expect_deck_accepted(std::string("  max_thickness_ratio: ") + ok + "\n");
+  for (const char* bad : {"0.5", "1", "1.0"})
+    expect_deck_error(std::string("  max_thickness_ratio: ") + bad + "\n", {"t.yaml:5", "transitions.max_thickness_ratio"});
 }
 
 TEST(TransitionRules, EdgeErosionNeedsFilmToBulk) {
   // The erosion sends film particles to the bulk: with film_to_bulk off it would silently do
   // nothing, so that is an error naming the key and its line; v_e = 0 with it off is fine.
-  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
-  EXPECT_NO_THROW(transition_params_from_deck(
-      Deck::from_text(head + "  film_to_bulk: true\n  edge_erosion_speed: 1.0\n", "t.yaml")));
-  EXPECT_NO_THROW(transition_params_from_deck(
-      Deck::from_text(head + "  film_to_bulk: false\n  edge_erosion_speed: 0\n", "t.yaml")));
-  try {
-    transition_params_from_deck(Deck::from_text(head + "  film_to_bulk: false\n  edge_erosion_speed: 1.0\n", "t.yaml"));
-    ADD_FAILURE() << "accepted edge_erosion_speed > 0 with film_to_bulk false";
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("t.yaml:6"), std::string::npos) << m;
-    EXPECT_NE(m.find("transitions.edge_erosion_speed"), std::string::npos) << m;
-    EXPECT_NE(m.find("film_to_bulk"), std::string::npos) << m;
-  }
+  expect_deck_accepted("  film_to_bulk: true\n  edge_erosion_speed: 1.0\n");
+  expect_deck_accepted("  film_to_bulk: false\n  edge_erosion_speed: 0\n");
+  expect_deck_error("  film_to_bulk: false\n  edge_erosion_speed: 1.0\n",
+                    {"t.yaml:6", "transitions.edge_erosion_speed", "film_to_bulk"});
 }
 
 TEST(TransitionRules, MergeTakesTheNearestWithTiesToTheLowerId) {
@@ -508,34 +510,16 @@ TEST(TransitionRules, PerforationFrontAndHoles) {
 }
 
 TEST(TransitionRules, PerforationNeedsARadiusAndFilmToBulk) {
-  const std::string head = "schema_version: 1\nrun: {end_time: 1}\nscene: {type: disk_film}\ntransitions:\n";
-  EXPECT_NO_THROW(transition_params_from_deck(
-      Deck::from_text(head + "  perforation: {rate: 10, radius: 0.05, time: 0.1}\n", "t.yaml")));
-  EXPECT_NO_THROW(transition_params_from_deck(
-      Deck::from_text(head + "  film_to_bulk: false\n  perforation: {rate: 0, radius: 0}\n", "t.yaml")));
+  expect_deck_accepted("  perforation: {rate: 10, radius: 0.05, time: 0.1}\n");
+  expect_deck_accepted("  film_to_bulk: false\n  perforation: {rate: 0, radius: 0}\n");
   // Each bad deck and the line its error must name (the radius's when given, else the rate's).
-  struct Bad {
-    std::string text, key, line;
-  };
-  const Bad bad[] = {
-      {"  perforation:\n    rate: 10\n    radius: 0\n", "transitions.perforation.radius", "t.yaml:7"},
-      {"  perforation:\n    rate: 10\n", "transitions.perforation.radius", "t.yaml:6"},
-      {"  film_to_bulk: false\n  perforation:\n    rate: 10\n    radius: 0.05\n", "film_to_bulk", "t.yaml:7"},
-      {"  perforation:\n    rate: 10\n    radius: 0.05\n    front_speed: 1\n", "transitions.puncture.time", "t.yaml:8"},
-  };
-  for (const Bad& b : bad) {
-    try {
-      transition_params_from_deck(Deck::from_text(head + b.text, "t.yaml"));
-      ADD_FAILURE() << "accepted " << b.text;
-    } catch (const Error& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find(b.line), std::string::npos) << m;
-      EXPECT_NE(m.find(b.key), std::string::npos) << m;
-    }
-  }
-  EXPECT_NO_THROW(transition_params_from_deck(Deck::from_text(
-      head + "  puncture: {time: 0.05, center: [0.5, 0, 0], radius: 0.05}\n  perforation: {rate: 10, radius: 0.05, front_speed: 1}\n",
-      "t.yaml")));
+  expect_deck_error("  perforation:\n    rate: 10\n    radius: 0\n", {"t.yaml:7", "transitions.perforation.radius"});
+  expect_deck_error("  perforation:\n    rate: 10\n", {"t.yaml:6", "transitions.perforation.radius"});
+  expect_deck_error("  film_to_bulk: false\n  perforation:\n    rate: 10\n    radius: 0.05\n", {"t.yaml:7", "film_to_bulk"});
+  expect_deck_error("  perforation:\n    rate: 10\n    radius: 0.05\n    front_speed: 1\n",
+                    {"t.yaml:8", "transitions.puncture.time"});
+  expect_deck_accepted("  puncture: {time: 0.05, center: [0.5, 0, 0], radius: 0.05}\n"
+                       "  perforation: {rate: 10, radius: 0.05, front_speed: 1}\n");
 }
 
 }  // namespace
