@@ -4,21 +4,21 @@
 # (FilmSolver::open_bubbles), and the hole's edge retracts; particles whose |2κ_c| exceeds κ0 or
 # that lose their film neighbours follow into the bulk, and so do the hole's edge particles at
 # random (transitions.edge_erosion_speed), so the torn film becomes bulk that tears (its tension
-# limited, bulk.tensile_pressure_limit) into threads along the hole's edge, droplets and clumps
-# that join into networks as the bubble contracts. Taylor–Culick predicts an edge speed v_TC =
+# limited, bulk.tensile_pressure_limit; its viscosity scaled to the film liquid's Ohnesorge number) into
+# round drops and threads that join into networks as the bubble contracts. Taylor–Culick predicts an edge speed v_TC =
 # √(2γ0/(ρ·2h0)) = 0.2 m/s (docs/validation/rupture.md; film.edge_tension adds the free-edge
 # pull the paper's model lacks; Perlin noise makes the film uneven).
-# NOT Taylor–Culick: with the erosion the edge moves at 1.8–2.2 v_TC (retraction plus erosion);
+# NOT Taylor–Culick: with the erosion the edge moves at 1.7–2.4 v_TC (retraction plus erosion);
 # -set transitions.edge_erosion_speed=0 turns it off and recovers the earlier 0.46–0.66 v_TC
 # (4000 particles; 0.50–0.66 v_TC at 10,000; 0.70–0.75 v_TC at 40,000 and 160,000, where the
 # hole stays open and its rim sheds ropes and drops; docs/validation/rupture.md). Measure:
 #   /usr/bin/python3 tools/rupture_speed.py out/bubble_rupture --refit
 #   /usr/bin/python3 tools/rupture_structures.py out/bubble_rupture   (filaments and droplets)
-#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 850 steps: 51 s at 1 rank, 29 s at 2 ranks on the idle 2-core machine; 73 and 37 s before the cell-by-cell neighbour build)
-# Four times the particles (40,000; 1.2 s in 336 s on 2 ranks; twice the filaments and droplets):
-#   -set scene.film_particles=40000 -set scene.bulk.spacing=0.00635 -set bulk.density=0.1534
-# The paper's resolution (160,000; 1.0 s in 27 min on 2 ranks; 4× the filaments, 6× the droplets):
-#   -set scene.film_particles=160000 -set scene.bulk.spacing=0.003175 -set bulk.density=0.3068
+#   mpirun -n 2 build/tfsph input/bubble_rupture.yaml   (10,000 film particles, 2244 steps: 68 s at 2 ranks on the idle 2-core machine)
+# Four times the particles (40,000; 1.0 s in 379 s on 2 ranks; 3–4× the droplets; μ = 1e-3 (ρ0/ρ)^⅓):
+#   -set scene.film_particles=40000 -set scene.bulk.spacing=0.00635 -set bulk.density=0.1534 -set bulk.viscosity=5.35e-5
+# The paper's resolution (160,000; 1.0 s in 44 min on 2 ranks; a spray of hundreds of round drops):
+#   -set scene.film_particles=160000 -set scene.bulk.spacing=0.003175 -set bulk.density=0.3068 -set bulk.viscosity=6.75e-5
 # Holes nucleating over the film (a tfsph addition, off here): holes open all over the bubble and
 # their rims merge into a web (docs/validation/rupture.md, "Perforation"):
 #   -set transitions.perforation.rate=15 -set transitions.perforation.radius=0.05 -set transitions.perforation.time=0.05
@@ -70,19 +70,25 @@ bulk:
   # carries 2m = 2ρh0·4πR²/N = 1.57e-7 kg, which fills one bulk lattice cell of 12.7 mm at
   # 0.0767 kg/m³. With 1000 kg/m³ the fragments' cohesion (∝ 1/(ρ0 ρ)) vanishes and they fly apart singly.
   density: 0.0767           # kg/m³
-  # Sound speed: with the tension limited (below) the fastest bulk particles move at 0.4–0.6 m/s
-  # (frame maxima), Mach ≤ 0.6; with the full tension they reached 1.2–1.7 m/s, transonic, and a
-  # larger c only raised them (they scale with ρ0c², the tensile pressure; docs/validation/rupture.md).
-  sound_speed: 1.0          # m/s
+  # Sound speed: the fastest bulk particles move at 1.2–1.5 m/s (frame maxima), Mach ≤ 0.5; at
+  # 1 m/s (the deck before, whose 23.5× viscosity held them to 0.5–0.65 m/s) they would be
+  # transonic (docs/validation/rupture.md, "The bulk's viscosity").
+  sound_speed: 3.0          # m/s
   # A sheet of bulk one particle thick has a density deficit; with negative pressures kept
   # (no clamp, like the authors' state equation (n/n0)^5 − 1 ≥ −1) it tears into threads and
-  # drops; clamped, the eroded bulk stays one connected sheet (docs/validation/rupture.md).
+  # drops; clamped, only Akinci's surface tension pulls it, into networks of worm-like bands.
   clamp_negative_pressure: false
-  # The tension limited to 0.15 ρ0c² (a tfsph addition): the full tension (1) pulls the torn sheet
-  # into thick clumps (0–3 filaments per frame), 0.03 leaves patches, 0.1–0.2 tear it into
-  # threads along the hole's edge (4–10 per frame over 0.2–1 s; docs/validation/rupture.md).
-  tensile_pressure_limit: 0.15
-  viscosity: 1.0e-3         # Pa·s
+  # The tension limited to τρ0c² = 0.0115 Pa (a tfsph addition; 0.15 at c = 1 m/s before): the
+  # full tension pulls the torn sheet into thick clumps, 0.1–0.2 ρ0c² at c = 1 m/s tears it into
+  # threads along the hole's edge (docs/validation/rupture.md, "The tension limit").
+  tensile_pressure_limit: 0.0167
+  # The film liquid's Ohnesorge number: this bulk stands in for the film's liquid (ρ = 1000 kg/m³,
+  # μ = 1e-3 Pa·s, γ = γ0) at ρ0/ρ = 7.7e-5, so its drops are λ = (ρ/ρ0)^⅓ = 23.5× the real ones of
+  # the same mass; their capillary time is the real one, their Oh = μ/√(ρ0 γ L) only at
+  # μ = 1e-3 (ρ0/ρ)^⅓ = 4.25e-5 Pa·s (for γ alone: the tension floor adds a cohesion of ~17γ). At 1e-3 (the deck
+  # before) the bulk was 23.5× too viscous and its torn pieces stayed flat platelets; now they
+  # round up into drops and threads (tests/bulk/test_bulk_thin_patches.cpp).
+  viscosity: 4.25e-5        # Pa·s
   surface_tension: 1.0e-5   # N/m, the film's
   kernel_radius: 2.3
 transitions:

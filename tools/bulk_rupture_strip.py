@@ -31,6 +31,8 @@ def load(path):
         else:
             film = {"position": np.zeros((0, 3)), "colour": np.zeros((0, 3)), "area": np.zeros(0)}
         bulk = f["bulk"]["position"][()] if "bulk" in f and "position" in f["bulk"] else np.zeros((0, 3))
+        if len(bulk) and "id" in f["bulk"]:  # id order, as tools/rupture_structures.py counts them
+            bulk = bulk[np.argsort(f["bulk"]["id"][()], kind="stable")]
     return t, film, bulk
 
 

@@ -14,6 +14,10 @@ cluster of N particles:
     path more).
 Strands (strands()): the threads also inside networks, found particle by particle (a local
 principal-axis test; see STRAND_MAX_RATIO), so a web's branches count one by one.
+Local shapes (local_shapes()): the share of the bulk whose neighbourhood is linear (a thread up
+to about 2 Δx_b thick), planar (a sheet one or two particles thick) or volumetric (a drop, a
+thicker rope or slab), by the same local test within each cluster; unlike classify() it does not
+depend on how the clusters link into networks, nor on how densely a thread packs its particles.
 A **filament** is a cluster with L ≥ 5 Δx_b, slenderness ≤ 4 and spread ≤ 2.5 Δx_b: long, at most a
 few particles thick, and following its path (straight or curved). A long cluster that fails
 either test is a **sheet** (a patch, a blob, a shell or a connected network); every other cluster
@@ -160,6 +164,19 @@ STRAND_RADIUS = 3.0
 STRAND_MAX_RATIO = 0.29
 
 
+def local_variances(x, labels, tree, radius):
+    """Per particle, the principal variances (ascending) of its same-cluster neighbours within
+    radius; NaN for fewer than 3 such neighbours (itself included)."""
+    out = np.full((len(x), 3), np.nan)
+    for i, near in enumerate(tree.query_ball_point(x, radius)):
+        near = [j for j in near if labels[j] == labels[i]]
+        if len(near) < 3:
+            continue
+        c = x[near] - x[near].mean(axis=0)
+        out[i] = np.linalg.eigvalsh(c.T @ c / len(near))
+    return out
+
+
 def strands(x, link, spacing, clustering=None):
     """The threads of x including those inside networks: one dict (n, length, slenderness) per
     strand. A network of threads (a web) is one cluster that classify() calls a sheet; here its
@@ -170,14 +187,9 @@ def strands(x, link, spacing, clustering=None):
     from scipy.sparse.csgraph import connected_components
 
     labels, graph, tree = clustering if clustering is not None else clusters(x, link)
-    threadlike = np.zeros(len(x), dtype=bool)
-    for i, near in enumerate(tree.query_ball_point(x, STRAND_RADIUS * spacing)):
-        near = [j for j in near if labels[j] == labels[i]]
-        if len(near) < 3:
-            continue
-        c = x[near] - x[near].mean(axis=0)
-        w = np.linalg.eigvalsh(c.T @ c / len(near))
-        threadlike[i] = w[1] <= STRAND_MAX_RATIO * w[2]
+    w = local_variances(x, labels, tree, STRAND_RADIUS * spacing)
+    with np.errstate(invalid="ignore"):
+        threadlike = w[:, 1] <= STRAND_MAX_RATIO * w[:, 2]
     idx = np.flatnonzero(threadlike)
     if len(idx) == 0:
         return []
@@ -194,16 +206,51 @@ def strands(x, link, spacing, clustering=None):
     return out
 
 
+# Local shape of each particle's neighbourhood (STRAND_RADIUS Δx_b, same cluster), from its
+# principal variances w0 <= w1 <= w2: "linear" by the strand test (w1 <= STRAND_MAX_RATIO w2),
+# else "planar" when w0 <= PLANAR_MAX_RATIO w1 (at spacing 1 and radius 3: a monolayer ~0, a
+# bilayer 0.12–0.18 inside and 0.32–0.39 at its edges, a three-layer slab 0.33–0.9, a ball 0.4–0.8;
+# 0.25 lies between the inside of two and of three layers), else
+# "volumetric"; "sparse" below 3 neighbours. A sheet's edge row can pass the linear test (a
+# half-disc has ratio 0.28): 8% of a 12 × 12 sheet, 19% of a 4-wide ribbon count as linear; a
+# 3 × 3 rope at spacing 1 straddles the linear test (STRAND_MAX_RATIO); the edge rows of a bilayer
+# count as volumetric (29% of a 12 × 12 × 2 bilayer).
+PLANAR_MAX_RATIO = 0.25
+
+
+def local_shapes(x, link, spacing, clustering=None):
+    """Fractions of the particles of x whose neighbourhood is linear, planar, volumetric, sparse."""
+    if len(x) == 0:
+        return dict(linear=0.0, planar=0.0, volumetric=0.0, sparse=0.0)
+    labels, _, tree = clustering if clustering is not None else clusters(x, link)
+    w = local_variances(x, labels, tree, STRAND_RADIUS * spacing)
+    sparse = np.isnan(w[:, 0])
+    with np.errstate(invalid="ignore"):
+        linear = ~sparse & (w[:, 1] <= STRAND_MAX_RATIO * w[:, 2])
+        planar = ~sparse & ~linear & (w[:, 0] <= PLANAR_MAX_RATIO * w[:, 1])
+    volumetric = ~sparse & ~linear & ~planar
+    return dict(linear=float(linear.mean()), planar=float(planar.mean()), volumetric=float(volumetric.mean()),
+                sparse=float(sparse.mean()))
+
+
 def structures(x, link, spacing):
     """One dict per cluster of x (see classify)."""
     return classify(x, link, spacing)[1]
 
 
 def load(path):
+    """Time and film and bulk positions, each in id order: the frames list particles rank by rank,
+    and the geodesic search starts from the first particle, so an order by rank would make the
+    counts depend (slightly) on the rank count."""
+    def positions(f, species):
+        if species not in f or "position" not in f[species]:
+            return np.zeros((0, 3))
+        x = f[species]["position"][()]
+        return x[np.argsort(f[species]["id"][()], kind="stable")] if "id" in f[species] else x
+
     with h5py.File(path, "r") as f:
         t = float(np.asarray(f.attrs["time"]).reshape(-1)[0])
-        xf = f["film"]["position"][()] if "film" in f and "position" in f["film"] else np.zeros((0, 3))
-        xb = f["bulk"]["position"][()] if "bulk" in f and "position" in f["bulk"] else np.zeros((0, 3))
+        xf, xb = positions(f, "film"), positions(f, "bulk")
     return t, xf, xb
 
 
@@ -229,12 +276,13 @@ def main():
     rows = []
     print(f"# link {link*1e3:.1f} mm ({args.link} x bulk spacing {spacing*1e3:.1f} mm); filament: L >= {MIN_LENGTH*spacing*1e3:.0f} mm, "
           f"n dx_b / L <= {MAX_SLENDERNESS}, p90 distance from the path <= {MAX_SPREAD} dx_b")
-    print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film  strands  in_strands  strand_width(n_dx/L)")
+    print("# t[s]  film  bulk  filaments  droplets  singles  in_filaments  longest_filament[m]  largest_droplet  sheets(particles)  detached_film  strands  in_strands  strand_width(n_dx/L)  local_linear  local_planar  local_volumetric")
     for path in frames:
         t, xf, xb = load(path)
         clustering = clusters(xb, link) if len(xb) else None
         s = classify(xb, link, spacing, clustering)[1]
         st = strands(xb, link, spacing, clustering)
+        shape = local_shapes(xb, link, spacing, clustering)
         fil = [c for c in s if c["kind"] == "filament"]
         sheets = [c for c in s if c["kind"] == "sheet"]
         drop = [c for c in s if c["kind"] == "droplet"]
@@ -248,10 +296,12 @@ def main():
                    in_filaments=sum(c["n"] for c in fil), longest=max([c["length"] for c in fil], default=0.0),
                    largest_droplet=max([c["n"] for c in drop], default=0), sheets=len(sheets),
                    in_sheets=sum(c["n"] for c in sheets), strands=len(st), in_strands=sum(c["n"] for c in st),
-                   strand_width=float(np.median([c["slenderness"] for c in st])) if st else 0.0, detached=detached)
+                   strand_width=float(np.median([c["slenderness"] for c in st])) if st else 0.0, detached=detached,
+                   local_linear=shape["linear"], local_planar=shape["planar"], local_volumetric=shape["volumetric"])
         rows.append(row)
         print(f"{t:6.3f} {row['film']:6d} {row['bulk']:6d} {row['filaments']:5d} {row['droplets']:5d} {single:5d} "
-              f"{row['in_filaments']:6d} {row['longest']:8.3f} {row['largest_droplet']:5d} {row['sheets']:3d}({row['in_sheets']:5d}) {detached:5d} {row['strands']:5d} {row['in_strands']:6d} {row['strand_width']:5.2f}")
+              f"{row['in_filaments']:6d} {row['longest']:8.3f} {row['largest_droplet']:5d} {row['sheets']:3d}({row['in_sheets']:5d}) {detached:5d} {row['strands']:5d} {row['in_strands']:6d} {row['strand_width']:5.2f}  "
+              f"{row['local_linear']:5.2f} {row['local_planar']:5.2f} {row['local_volumetric']:5.2f}")
     if args.csv:
         with open(args.csv, "w") as f:
             f.write(",".join(rows[0].keys()) + "\n")

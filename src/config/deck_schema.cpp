@@ -196,7 +196,7 @@ std::vector<KeySpec> declare_schema() {
     real   ("bulk.tait_exponent",      "1", "7", ">= 1", "k", "exponent of the Tait state equation (dimensionless)"),
     boolean("bulk.clamp_negative_pressure", "true", "clamp negative pressures to zero (free surfaces have a density deficit)"),
     real   ("bulk.tensile_pressure_limit", "1", "1", "[0, 1]", "τ", "without the clamp, p >= −τ ρ₀c² (dimensionless fraction of the stiffness ρ₀c²; a tfsph addition, docs/validation/rupture.md); 1: no limit; below 1 needs bulk.clamp_negative_pressure: false"),
-    real   ("bulk.viscosity",          "Pa·s", "1e-3", ">= 0", "μ", "dynamic viscosity (Morris et al. 1997 form)"),
+    real   ("bulk.viscosity",          "Pa·s", "1e-3", ">= 0", "μ", "dynamic viscosity (Morris et al. 1997 form); a bulk at a stand-in density ρ₀ for a liquid of density ρ, viscosity μ_l and the same surface tension keeps that liquid's Ohnesorge number at μ_l (ρ₀/ρ)^⅓ (docs/validation/rupture.md, \"The bulk's viscosity\")"),
     real   ("bulk.surface_tension",    "N/m", "0.072", ">= 0", "γ", "surface tension (Akinci et al. 2013 cohesion + curvature)"),
     real   ("bulk.surface_tension_calibration", "1", "0.49", "> 0", "s", "Akinci's γ_A = s·γ/(4ρ₀²H²J), J = 21/28160 (Kirkwood–Buff); s is calibrated by the Laplace test, docs/validation/bulk.md (dimensionless)"),
     real   ("bulk.curvature_weight",   "1", "0.005", ">= 0", "w_c", "weight of Akinci's curvature term −γ_A w_c (m_j/H³)(n_i − n_j) (dimensionless)"),

@@ -7,3 +7,4 @@ add_test(NAME bulk_restart
 set_tests_properties(bulk_restart PROPERTIES TIMEOUT 600 PROCESSORS 2
   ENVIRONMENT "TFSPH=$<TARGET_FILE:tfsph>;TFSPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};${TFSPH_TEST_ENV}")
 tfsph_mpi_test(test_bulk_sheet_tearing SOURCES test_bulk_sheet_tearing.cpp DEPENDS tfsph_bulk tfsph_engine RANKS 1 2 3)
+tfsph_mpi_test(test_bulk_thin_patches SOURCES test_bulk_thin_patches.cpp DEPENDS tfsph_bulk tfsph_engine Eigen3::Eigen RANKS 1 2 3)

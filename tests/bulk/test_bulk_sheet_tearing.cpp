@@ -1,11 +1,14 @@
 // A torn film's sheet under the bulk's tension limit (bulk.tensile_pressure_limit τ,
 // docs/validation/rupture.md "The tension limit"): film particles that leave the film become bulk
-// side by side, a sheet one particle thick. The bubble-rupture deck's bulk on a flat square sheet
-// of the deck's film spacing: its density sum is 0.32 ρ0 (self term and 8 neighbours of the cubic
-// spline), so the linear state equation gives p = −0.68 ρ0c², below the floor −τρ0c² at τ = 0.15.
+// side by side, a sheet one particle thick. The bubble-rupture deck's bulk of that time (1e-3 Pa·s,
+// c = 1 m/s) on a flat square sheet of the deck's film spacing: its density sum is 0.32 ρ0 (self
+// term and 8 neighbours of the cubic spline), so the linear state equation gives p = −0.68 ρ0c²,
+// below the floor −τρ0c² at τ = 0.15.
 //   clamped (p >= 0)  only cohesion acts: the sheet holds;
 //   τ = 1             the full tension tears it within 0.02 s into short chains and drops;
-//   τ = 0.15 (deck)   the limited tension tears it 3.5–4.8× later, into a few large pieces.
+//   τ = 0.15          the limited tension tears it 3.5–4.8× later, into a few large pieces.
+// τ = 0.15 at c = 1 m/s is the deck's floor pressure, 0.0115 Pa; the deck now has it at c = 3 m/s
+// (τ = 0.0167) and a viscosity scaled to water's Ohnesorge number, test_bulk_thin_patches.cpp.
 // Pieces are friends-of-friends clusters at 1.5 bulk spacings, the linking length of
 // tools/rupture_structures.py. The torn state is bitwise the same at 1, 2 and 3 ranks.
 #include <gtest/gtest.h>
@@ -15,16 +18,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <numeric>
 #include <vector>
 
+#include "bulk_pieces.hpp"
 #include "bulk_run.hpp"
 #include "core/random.hpp"
 
 namespace tfsph {
 namespace {
 
-// input/bubble_rupture.yaml: bulk spacing Δx_b and the bulk.* keys it sets.
+// input/bubble_rupture.yaml: bulk spacing Δx_b and the bulk.* keys it set before the viscosity change
+// (water's 1e-3 Pa·s, c = 1 m/s).
 constexpr double kBulkSpacing = 0.0127;                      // m
 constexpr double kFilmSpacing = 0.01772;                     // m, √(4π R²/N) at R = 0.5 m, N = 10,000
 constexpr std::uint64_t kPerEdge = 24;                                // 576 particles, 0.41 m across
@@ -62,22 +66,11 @@ struct SheetRun : testing::BulkRun {
 
 // Sizes of the friends-of-friends clusters at the linking length, largest first.
 std::vector<size_t> piece_sizes(const std::vector<double>& x) {
-  const size_t n = x.size() / 3;
-  std::vector<size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), size_t{0});
-  auto root = [&](size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j)
-      if (std::hypot(x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]) < kLinking)
-        parent[root(i)] = root(j);
-  std::vector<size_t> size(n, 0);
-  for (size_t i = 0; i < n; ++i) ++size[root(i)];
   std::vector<size_t> pieces;
-  for (size_t s : size)
-    if (s > 0) pieces.push_back(s);
+  for (size_t label : testing::piece_labels(x, kLinking)) {
+    if (label >= pieces.size()) pieces.resize(label + 1, 0);
+    ++pieces[label];
+  }
   std::sort(pieces.rbegin(), pieces.rend());
   return pieces;
 }

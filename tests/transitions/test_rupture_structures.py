@@ -2,7 +2,9 @@
 straight thread, a curved thread (a half circle) and a 3-wide ribbon are filaments; a cube, a
 filled ball, a flat 6 × 6 sheet and a hollow shell are not (long: "sheet"; short: "droplet");
 a lone particle is a single. strands() finds the threads also inside networks (a Y, a '#' web) and
-none in blobs, sheets or shells. Prints each shape's length, slenderness and spread, so a change of
+none in blobs, sheets or shells. local_shapes() calls a thread linear, flat sheets, a bilayer and a
+4-wide ribbon planar, a three-layer slab, a cube and a ball volumetric, and a compacted rope (3 × 3 at 0.63 Δx_b, as clamped
+threads pack) linear. Prints each shape's length, slenderness and spread, so a change of
 the thresholds shows its margin.
 
     /usr/bin/python3 tests/transitions/test_rupture_structures.py
@@ -85,6 +87,26 @@ for name, (x, expected) in strand_cases.items():
     ok = len(found) == expected
     print(f"{'ok  ' if ok else 'FAIL'} strands of {name}: {len(found)} (expected {expected}); "
           f"n {[c['n'] for c in found]}, L {[round(c['length'], 1) for c in found]}")
+    failures += not ok
+# Local shapes: the share of the expected class (measured shares in the message). A sheet's edge
+# row can pass the linear test (a half-disc neighbourhood has ratio 0.28 on the continuum): 8% of
+# a 12 x 12 sheet, 19% of a 4-wide ribbon, so "linear" overstates threads where sheets have edges.
+shape_cases = {
+    "thread (20 particles)": (cases["thread (20 particles)"][0], "linear", 1.0),
+    "flat sheet 6 x 6": (cases["flat sheet 6 x 6"][0], "planar", 0.9),
+    "flat sheet 12 x 12": (jitter(grid(12, 12, 1)), "planar", 0.9),
+    "ribbon 4 x 20": (jitter(grid(20, 4, 1)), "planar", 0.75),
+    "bilayer 12 x 12 x 2": (jitter(grid(12, 12, 2)), "planar", 0.6),  # its edge rows (29%) count as 3D
+    "slab 12 x 12 x 3": (jitter(grid(12, 12, 3)), "volumetric", 0.9),
+    "cube 5 x 5 x 5": (cases["cube 5 x 5 x 5"][0], "volumetric", 0.9),
+    "ball, radius 3": (cases["ball, radius 3"][0], "volumetric", 0.9),
+    "rope 3 x 3 x 30 at 0.63": (jitter(0.63 * grid(30, 3, 3), 0.03), "linear", 0.9),
+}
+for name, (x, expected, share) in shape_cases.items():
+    found = rs.local_shapes(x, 1.5, 1.0)
+    ok = found[expected] >= share
+    print(f"{'ok  ' if ok else 'FAIL'} local shapes of {name}: " + ", ".join(f"{k} {v:.2f}" for k, v in found.items()) +
+          f" (expected {expected} >= {share})")
     failures += not ok
 # Several shapes at once, far apart: one cluster each, and the labels of classify() match.
 parts = [cases["thread (20 particles)"][0], cases["cube 5 x 5 x 5"][0] + [0, 50, 0], np.array([[0.0, -40, 0]])]
