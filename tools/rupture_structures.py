@@ -177,17 +177,17 @@ def local_variances(x, labels, tree, radius):
     return out
 
 
-def strands(x, link, spacing, clustering=None):
+def strands(x, link, spacing, clustering=None, variances=None):
     """The threads of x including those inside networks: one dict (n, length, slenderness) per
     strand. A network of threads (a web) is one cluster that classify() calls a sheet; here its
-    junction particles drop out and its branches count one by one. clustering: clusters(x, link)
-    when the caller has it already."""
+    junction particles drop out and its branches count one by one. clustering: clusters(x, link),
+    variances: local_variances(...) at STRAND_RADIUS Δx_b, when the caller has them already."""
     if len(x) == 0:
         return []
     from scipy.sparse.csgraph import connected_components
 
     labels, graph, tree = clustering if clustering is not None else clusters(x, link)
-    w = local_variances(x, labels, tree, STRAND_RADIUS * spacing)
+    w = variances if variances is not None else local_variances(x, labels, tree, STRAND_RADIUS * spacing)
     with np.errstate(invalid="ignore"):
         threadlike = w[:, 1] <= STRAND_MAX_RATIO * w[:, 2]
     idx = np.flatnonzero(threadlike)
@@ -218,12 +218,13 @@ def strands(x, link, spacing, clustering=None):
 PLANAR_MAX_RATIO = 0.25
 
 
-def local_shapes(x, link, spacing, clustering=None):
-    """Fractions of the particles of x whose neighbourhood is linear, planar, volumetric, sparse."""
+def local_shapes(x, link, spacing, clustering=None, variances=None):
+    """Fractions of the particles of x whose neighbourhood is linear, planar, volumetric, sparse
+    (clustering and variances as for strands())."""
     if len(x) == 0:
         return dict(linear=0.0, planar=0.0, volumetric=0.0, sparse=0.0)
     labels, _, tree = clustering if clustering is not None else clusters(x, link)
-    w = local_variances(x, labels, tree, STRAND_RADIUS * spacing)
+    w = variances if variances is not None else local_variances(x, labels, tree, STRAND_RADIUS * spacing)
     sparse = np.isnan(w[:, 0])
     with np.errstate(invalid="ignore"):
         linear = ~sparse & (w[:, 1] <= STRAND_MAX_RATIO * w[:, 2])
@@ -281,8 +282,9 @@ def main():
         t, xf, xb = load(path)
         clustering = clusters(xb, link) if len(xb) else None
         s = classify(xb, link, spacing, clustering)[1]
-        st = strands(xb, link, spacing, clustering)
-        shape = local_shapes(xb, link, spacing, clustering)
+        variances = local_variances(xb, clustering[0], clustering[2], STRAND_RADIUS * spacing) if clustering else None
+        st = strands(xb, link, spacing, clustering, variances)
+        shape = local_shapes(xb, link, spacing, clustering, variances)
         fil = [c for c in s if c["kind"] == "filament"]
         sheets = [c for c in s if c["kind"] == "sheet"]
         drop = [c for c in s if c["kind"] == "droplet"]

@@ -3,8 +3,8 @@ straight thread, a curved thread (a half circle) and a 3-wide ribbon are filamen
 filled ball, a flat 6 × 6 sheet and a hollow shell are not (long: "sheet"; short: "droplet");
 a lone particle is a single. strands() finds the threads also inside networks (a Y, a '#' web) and
 none in blobs, sheets or shells. local_shapes() calls a thread linear, flat sheets, a bilayer and a
-4-wide ribbon planar, a three-layer slab, a cube and a ball volumetric, and a compacted rope (3 × 3 at 0.63 Δx_b, as clamped
-threads pack) linear. Prints each shape's length, slenderness and spread, so a change of
+4-wide ribbon planar, a three-layer slab, a cube and a ball volumetric, and a compacted rope
+(3 × 3 at 0.63 Δx_b, as threads held by cohesion alone pack) linear. Prints each shape's length, slenderness and spread, so a change of
 the thresholds shows its margin.
 
     /usr/bin/python3 tests/transitions/test_rupture_structures.py
