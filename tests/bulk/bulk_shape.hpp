@@ -1,5 +1,6 @@
 #pragma once
-// The sphericity measure of docs/validation/bulk.md (same as tools/bulk_shape.py): surface
+// Shape measures of a set of bulk particles.
+// drop_shape: the sphericity measure of docs/validation/bulk.md (same as tools/bulk_shape.py): surface
 // particles |n| > 0.6; the surface radius about the centre of mass fitted with every polynomial of
 // degree <= 4 in the direction (spherical harmonics l <= 4); deviation = RMS(fit − mean)/mean.
 #include <Eigen/Dense>
@@ -47,6 +48,22 @@ inline DropShape drop_shape(const std::vector<double>& x, const std::vector<doub
   shape.mean_radius = fit.mean();
   shape.sphericity_deviation = std::sqrt((fit.array() - shape.mean_radius).square().mean()) / shape.mean_radius;
   return shape;
+}
+
+// The standard deviations of positions (x, y, z per particle) along their principal axes, smallest
+// first [m]: a flat patch (~0, a, a), a thread (~0, ~0, a), a round drop (a, a, a).
+inline Eigen::Vector3d principal_spreads(const std::vector<double>& x) {
+  const size_t n = x.size() / 3;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) mean += Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]) - mean;
+    covariance += d * d.transpose();
+  }
+  const Eigen::Vector3d variances = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance / static_cast<double>(n)).eigenvalues();
+  return variances.cwiseMax(0.0).cwiseSqrt();
 }
 
 }  // namespace tfsph::testing

@@ -23,7 +23,6 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -31,6 +30,7 @@
 
 #include "bulk_pieces.hpp"
 #include "bulk_run.hpp"
+#include "bulk_shape.hpp"
 #include "core/random.hpp"
 
 namespace tfsph {
@@ -116,21 +116,6 @@ size_t pieces_of_at_least(const std::vector<double>& x, size_t particles) {
   return count;
 }
 
-// The standard deviations of the positions along their principal axes, smallest first [m].
-Eigen::Vector3d principal_spreads(const std::vector<double>& x) {
-  const size_t n = x.size() / 3;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < n; ++i) mean += Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-  mean /= static_cast<double>(n);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d d = Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]) - mean;
-    covariance += d * d.transpose();
-  }
-  const Eigen::Vector3d variances = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance / static_cast<double>(n)).eigenvalues();
-  return variances.cwiseMax(0.0).cwiseSqrt();
-}
-
 // Measured at 1.5 s (out-of-plane jitter ±0.03, ±0.1 (this test's) and ±0.3 Δx_b): at the scaled
 // viscosity the disc's spreads are 1.06–1.14 : 1.16–1.20 : 1.33–1.47 cm (smallest over largest
 // 0.72–0.86; a ball is 1); at 1e-3 it has only contracted in its plane, 0.09 : 2.10 : 2.10 cm
@@ -140,12 +125,13 @@ TEST(BulkThinPatches, SurfaceTensionAloneRoundsADiscIntoOneDrop) {
   ASSERT_EQ(sites.size(), 61u);
   PatchRun scaled(MPI_COMM_WORLD, Bulk::kSurfaceTensionAlone, kScaledViscosity, sites),
       unscaled(MPI_COMM_WORLD, Bulk::kSurfaceTensionAlone, kUnscaledViscosity, sites);
-  const Eigen::Vector3d start = principal_spreads(scaled.positions());
+  const Eigen::Vector3d start = testing::principal_spreads(scaled.positions());
   EXPECT_LT(start[0] / start[2], 0.03);  // flat: ±0.1 Δx_b across 14 cm
   scaled.run_to(1.5);
   unscaled.run_to(1.5);
   const std::vector<double> drop = scaled.positions();
-  const Eigen::Vector3d rounded = principal_spreads(drop), flat = principal_spreads(unscaled.positions());
+  const Eigen::Vector3d rounded = testing::principal_spreads(drop);
+  const Eigen::Vector3d flat = testing::principal_spreads(unscaled.positions());
   EXPECT_EQ(piece_count(drop), 1u);
   EXPECT_GT(rounded[0] / rounded[2], 0.6) << "spreads " << rounded.transpose() << " m";
   EXPECT_LT(flat[0] / flat[2], 0.15) << "spreads " << flat.transpose() << " m";
@@ -169,7 +155,8 @@ TEST(BulkThinPatches, SurfaceTensionAloneDrawsARibbonIntoAThreadThatPinches) {
       unscaled(MPI_COMM_WORLD, Bulk::kSurfaceTensionAlone, kUnscaledViscosity, sites);
   scaled.run_to(0.5);
   unscaled.run_to(0.5);
-  const Eigen::Vector3d thread = principal_spreads(scaled.positions()), ribbon = principal_spreads(unscaled.positions());
+  const Eigen::Vector3d thread = testing::principal_spreads(scaled.positions());
+  const Eigen::Vector3d ribbon = testing::principal_spreads(unscaled.positions());
   EXPECT_LT(thread[1], 0.6e-2) << "spreads " << thread.transpose() << " m";
   EXPECT_GT(thread[2], 15e-2);
   EXPECT_GT(ribbon[1], 1.0e-2) << "spreads " << ribbon.transpose() << " m";
@@ -185,7 +172,7 @@ double median_roundness(const std::vector<double>& x) {
   std::vector<double> roundness;
   for (const std::vector<double>& piece : pieces(x))
     if (piece.size() / 3 >= 10) {
-      const Eigen::Vector3d s = principal_spreads(piece);
+      const Eigen::Vector3d s = testing::principal_spreads(piece);
       roundness.push_back(s[0] / s[2]);
     }
   if (roundness.empty()) return 0.0;
